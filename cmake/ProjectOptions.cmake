@@ -1,0 +1,17 @@
+# Compiler flags shared by every target, through one interface library.
+add_library(wheelsoil_options INTERFACE)
+target_compile_options(wheelsoil_options INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  $<$<BOOL:${WHEELSOIL_WERROR}>:-Werror>
+  # sqrt without the errno branch; unlike -ffast-math it keeps IEEE results and isfinite()
+  -fno-math-errno)
+
+if(WHEELSOIL_NATIVE)
+  target_compile_options(wheelsoil_options INTERFACE -march=native)
+endif()
+
+if(WHEELSOIL_SANITIZE)
+  target_compile_options(wheelsoil_options INTERFACE
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(wheelsoil_options INTERFACE -fsanitize=address,undefined)
+endif()
