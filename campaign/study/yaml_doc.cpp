@@ -1,0 +1,179 @@
+#include "study/yaml_doc.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+namespace campaign {
+
+namespace {
+
+// yaml-cpp marks are 0-based, with -1 for "no position" (null_mark()).
+YamlError located(const std::string& file, const YAML::Mark& mark, const std::string& message) {
+  if (mark.is_null()) return YamlError(file, 0, 0, message);
+  return YamlError(file, mark.line + 1, mark.column + 1, message);
+}
+
+std::string location_of(const std::string& file, int line, int column) {
+  return line > 0 ? fmt::format("{}:{}:{}", file, line, column) : file;
+}
+
+std::string quoted_path(const std::string& path) {
+  return path.empty() ? std::string("the top level") : fmt::format("'{}'", path);
+}
+
+}  // namespace
+
+YamlError::YamlError(std::string file, int line, int column, const std::string& message)
+    : std::runtime_error(fmt::format("{}: {}", location_of(file, line, column), message)),
+      file_(std::move(file)),
+      line_(line),
+      column_(column) {}
+
+YamlNode::YamlNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string path,
+                   YAML::Mark mark)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)), mark_(mark) {}
+
+void YamlNode::fail(const std::string& message) const { throw located(*file_, mark_, message); }
+
+std::string YamlNode::describe_path() const {
+  if (path_.empty()) return "the document root";
+  return fmt::format("{} '{}'", path_.back() == ']' ? "item" : "key", path_);
+}
+
+std::string YamlNode::describe_value() const {
+  if (node_.IsMap()) return "a map";
+  if (node_.IsSequence()) return "a sequence";
+  if (!node_.IsScalar()) return "null";
+  constexpr std::size_t kMaxShown = 40;
+  const std::string& text = node_.Scalar();
+  if (text.size() <= kMaxShown) return fmt::format("'{}'", text);
+  return fmt::format("'{}...'", text.substr(0, kMaxShown));
+}
+
+void YamlNode::fail_conversion(std::string_view expected) const {
+  fail(fmt::format("{}: expected {}, got {}", describe_path(), expected, describe_value()));
+}
+
+void YamlNode::require_map(std::string_view wanted) const {
+  if (!node_.IsMap()) {
+    fail(fmt::format("{}: expected a map (looking up '{}'), got {}", describe_path(), wanted,
+                     describe_value()));
+  }
+}
+
+YamlNode YamlNode::child(const YAML::Node& key, const YAML::Node& value) const {
+  // A scalar's own mark is exact. Block maps and sequences are marked at their
+  // first entry (the next line), and a null value at the *next* token, so
+  // those are located at their key instead.
+  const YAML::Mark mark = value.IsScalar() ? value.Mark() : key.Mark();
+  const std::string& name = key.Scalar();
+  return YamlNode(value, file_, path_.empty() ? name : fmt::format("{}.{}", path_, name), mark);
+}
+
+std::optional<YamlNode> YamlNode::find(std::string_view key) const {
+  if (!node_.IsMap()) return std::nullopt;
+  // Iterate rather than node_[key]: the key's own mark is needed, and the first
+  // of duplicated keys wins, as in yaml-cpp's lookup.
+  for (const auto& entry : node_) {
+    if (entry.first.IsScalar() && entry.first.Scalar() == key)
+      return child(entry.first, entry.second);
+  }
+  return std::nullopt;
+}
+
+bool YamlNode::has(std::string_view key) const { return find(key).has_value(); }
+
+YamlNode YamlNode::at(std::string_view key) const {
+  require_map(key);
+  std::optional<YamlNode> found = find(key);
+  if (!found) fail(fmt::format("missing required key '{}' in {}", key, quoted_path(path_)));
+  return std::move(*found);
+}
+
+YamlNode YamlNode::at(std::size_t index) const {
+  if (!node_.IsSequence()) fail_conversion("a sequence");
+  if (index >= node_.size()) {
+    fail(fmt::format("{}: no item {} (it has {})", describe_path(), index, node_.size()));
+  }
+  const YAML::Node item = node_[index];
+  // A null item is marked at the next token; the sequence's own mark is closer.
+  return YamlNode(item, file_, fmt::format("{}[{}]", path_, index),
+                  item.IsNull() ? mark_ : item.Mark());
+}
+
+std::vector<YamlNode> YamlNode::items() const {
+  if (!node_.IsSequence()) fail_conversion("a sequence");
+  std::vector<YamlNode> result;
+  result.reserve(node_.size());
+  for (std::size_t i = 0; i < node_.size(); ++i) result.push_back(at(i));
+  return result;
+}
+
+std::vector<std::pair<std::string, YamlNode>> YamlNode::entries() const {
+  if (!node_.IsMap()) fail_conversion("a map");
+  std::vector<std::pair<std::string, YamlNode>> result;
+  for (const auto& entry : node_)
+    result.emplace_back(entry.first.Scalar(), child(entry.first, entry.second));
+  return result;
+}
+
+void YamlNode::check_keys(std::initializer_list<std::string_view> allowed) const {
+  if (!node_.IsMap()) fail_conversion("a map");
+  std::vector<std::pair<std::string, YAML::Mark>> seen;
+  for (const auto& entry : node_) {
+    const YAML::Node& key = entry.first;
+    if (!key.IsScalar()) {
+      throw located(*file_, key.Mark(),
+                    fmt::format("keys in {} must be plain names", quoted_path(path_)));
+    }
+    const std::string& name = key.Scalar();
+    if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
+      throw located(*file_, key.Mark(),
+                    fmt::format("unknown key '{}' in {} (allowed: {})", name, quoted_path(path_),
+                                fmt::join(allowed, ", ")));
+    }
+    for (const auto& [other, other_mark] : seen) {
+      if (other == name) {
+        throw located(*file_, key.Mark(),
+                      fmt::format("duplicate key '{}' in {} (first at line {})", name,
+                                  quoted_path(path_), other_mark.line + 1));
+      }
+    }
+    seen.emplace_back(name, key.Mark());
+  }
+}
+
+// --- loading -----------------------------------------------------------------
+
+YamlDoc load_yaml_string(std::string_view text, std::string virtual_name) {
+  auto file = std::make_shared<const std::string>(std::move(virtual_name));
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(std::string(text));
+  } catch (const YAML::Exception& e) {  // ParserException and friends carry a mark
+    throw located(*file, e.mark, e.msg);
+  }
+  if (documents.size() > 1) {
+    throw located(*file, documents[1].Mark(),
+                  fmt::format("expected one YAML document, found {}", documents.size()));
+  }
+  if (documents.empty()) return YamlDoc(YamlNode(YAML::Node(), file, "", YAML::Mark()));
+  return YamlDoc(YamlNode(documents[0], file, "", documents[0].Mark()));
+}
+
+YamlDoc load_yaml_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw YamlError(path.string(), 0, 0, "no such file");
+  if (std::filesystem::is_directory(path, ec))
+    throw YamlError(path.string(), 0, 0, "is a directory");
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  if (in) text << in.rdbuf();
+  if (!in) throw YamlError(path.string(), 0, 0, "cannot read file");
+  return load_yaml_string(text.str(), path.string());
+}
+
+}  // namespace campaign

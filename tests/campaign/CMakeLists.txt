@@ -1,0 +1,9 @@
+# campaign_core tests.
+wheelsoil_add_test(test_sqlite_db LABEL campaign SOURCES test_sqlite_db.cpp LIBS campaign_core)
+wheelsoil_add_test(test_yaml_doc LABEL campaign SOURCES test_yaml_doc.cpp LIBS campaign_core)
+wheelsoil_add_test(test_cli_app LABEL campaign SOURCES test_cli_app.cpp LIBS campaign_core)
+# One test runs the real executable, to check main()'s exit codes and streams.
+add_dependencies(test_cli_app campaign)
+target_compile_definitions(test_cli_app PRIVATE
+  CAMPAIGN_EXE="$<TARGET_FILE:campaign>"
+  PROJECT_VERSION_FROM_CMAKE="${PROJECT_VERSION}")

@@ -1,0 +1,2 @@
+# HDF5 wrapper tests.
+wheelsoil_add_test(test_hdf5_file LABEL io SOURCES test_hdf5_file.cpp LIBS dem_io)
