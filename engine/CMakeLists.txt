@@ -1,0 +1,31 @@
+# dem: the DEM core. Knows nothing of YAML, SQLite or processes.
+add_library(dem STATIC
+  dem/material.cpp
+  dem/scene.cpp
+  dem/neighbors.cpp
+  dem/bodies.cpp
+  dem/forces.cpp
+  dem/integrate.cpp
+  dem/guards.cpp
+  dem/world.cpp
+)
+target_include_directories(dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dem PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE wheelsoil_options)
+
+# terra: the wheel-soil scenes, ordinary users of the dem API (PAPER.md §3-6).
+add_library(terra STATIC
+  terra/lattice_pour.cpp
+)
+target_include_directories(terra PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(terra PUBLIC dem PRIVATE wheelsoil_options)
+
+# dem_io: HDF5 files (beds, checkpoints, time series, snapshots).
+add_library(dem_io STATIC
+  io/hdf5_file.cpp
+)
+target_include_directories(dem_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(dem_io SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
+target_link_libraries(dem_io PUBLIC ${HDF5_C_LIBRARIES} PRIVATE wheelsoil_options)
+target_compile_definitions(dem_io PUBLIC ${HDF5_C_DEFINITIONS})
+
+add_subdirectory(bench)

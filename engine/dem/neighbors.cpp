@@ -1,0 +1,251 @@
+#include "dem/neighbors.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "dem/bodies.hpp"
+
+namespace dem {
+
+namespace {
+
+// Builds CSR rows in parallel; each thread owns a contiguous block of rows, so
+// the result is the same for any thread count. fill(row, out) appends partners.
+template <class Fill>
+void build_rows(int rows, int threads, PairList& list, Fill&& fill) {
+  std::vector<std::vector<int>> partners(threads);
+  std::vector<int> counts(rows, 0);
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num();
+    const int nt = omp_get_num_threads();
+    const int begin = static_cast<int>(static_cast<std::int64_t>(rows) * t / nt);
+    const int end = static_cast<int>(static_cast<std::int64_t>(rows) * (t + 1) / nt);
+    std::vector<int>& out = partners[t];
+    for (int r = begin; r < end; ++r) {
+      const size_t before = out.size();
+      fill(r, out);
+      std::sort(out.begin() + static_cast<std::ptrdiff_t>(before), out.end());
+      counts[r] = static_cast<int>(out.size() - before);
+    }
+  }
+  list.offsets.assign(rows + 1, 0);
+  for (int r = 0; r < rows; ++r) list.offsets[r + 1] = list.offsets[r] + counts[r];
+  list.partner.clear();
+  list.partner.reserve(list.offsets[rows]);
+  for (const auto& p : partners) list.partner.insert(list.partner.end(), p.begin(), p.end());
+  list.shear.assign(list.partner.size(), Vec3::Zero());
+}
+
+// Copies the history of every pair present in both lists (rows and partners ascending).
+void carry_history(const PairList& old, PairList& fresh) {
+  int ro = 0;
+  for (int rn = 0; rn < fresh.rows(); ++rn) {
+    const int particle = fresh.row_particle[rn];
+    while (ro < old.rows() && old.row_particle[ro] < particle) ++ro;
+    if (ro >= old.rows()) break;
+    if (old.row_particle[ro] != particle) continue;
+    int ko = old.offsets[ro];
+    const int ko_end = old.offsets[ro + 1];
+    for (int kn = fresh.offsets[rn]; kn < fresh.offsets[rn + 1] && ko < ko_end; ++kn) {
+      while (ko < ko_end && old.partner[ko] < fresh.partner[kn]) ++ko;
+      if (ko < ko_end && old.partner[ko] == fresh.partner[kn]) fresh.shear[kn] = old.shear[ko];
+    }
+  }
+}
+
+// Keeps only the rows that have partners.
+void drop_empty_rows(PairList& list) {
+  PairList kept;
+  kept.offsets.push_back(0);
+  for (int r = 0; r < list.rows(); ++r) {
+    if (list.offsets[r + 1] == list.offsets[r]) continue;
+    kept.row_particle.push_back(list.row_particle[r]);
+    for (int k = list.offsets[r]; k < list.offsets[r + 1]; ++k) kept.partner.push_back(list.partner[k]);
+    kept.offsets.push_back(static_cast<int>(kept.partner.size()));
+  }
+  kept.shear.assign(kept.partner.size(), Vec3::Zero());
+  list = std::move(kept);
+}
+
+}  // namespace
+
+void NeighborSearch::init(const Scene& scene) {
+  wrap.periodic = scene.effects.periodic;
+  wrap.length = scene.domain.size();
+  wrap.inv_length = wrap.length.cwiseInverse();
+  double max_sphere_r = 0.0;
+  for (int i = 0; i < scene.sphere_count; ++i) max_sphere_r = std::max(max_sphere_r, scene.radius[i]);
+  cutoff_cell_ = std::max(2.0 * max_sphere_r, max_sphere_r + scene.max_member_radius) +
+                 scene.numerics.skin;
+  body_reference_.assign(scene.bodies.size(), {});
+  active_members.assign(scene.bodies.size(), {});
+  reference_position.clear();
+}
+
+std::array<int, 3> NeighborSearch::cell_coords(const Vec3& p) const {
+  std::array<int, 3> c{};
+  for (int a = 0; a < 3; ++a) {
+    int v = static_cast<int>(std::floor((p[a] - origin_[a]) / cell_size_[a]));
+    if (wrap.periodic[a]) {
+      v %= dims_[a];
+      if (v < 0) v += dims_[a];
+    } else {
+      v = std::clamp(v, 0, dims_[a] - 1);
+    }
+    c[a] = v;
+  }
+  return c;
+}
+
+void NeighborSearch::bin_spheres(const Scene& scene, const State& state) {
+  const int n = scene.sphere_count;
+  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+  for (int i = 0; i < n; ++i) {
+    lo = lo.cwiseMin(state.position[i]);
+    hi = hi.cwiseMax(state.position[i]);
+  }
+  if (n == 0) lo = hi = scene.domain.lo;
+  std::int64_t total = 1;
+  for (int a = 0; a < 3; ++a) {
+    double start = lo[a] - cutoff_cell_, extent = hi[a] - lo[a] + 2.0 * cutoff_cell_;
+    if (wrap.periodic[a]) {
+      start = scene.domain.lo[a];
+      extent = wrap.length[a];
+    }
+    dims_[a] = std::max(1, static_cast<int>(extent / cutoff_cell_));
+    // a sparse cloud must not allocate a huge grid
+    while (static_cast<std::int64_t>(dims_[a]) * total > 8LL * n + 4096 && dims_[a] > 1 &&
+           !wrap.periodic[a])
+      dims_[a] = std::max(1, dims_[a] / 2);
+    total *= dims_[a];
+    origin_[a] = start;
+    cell_size_[a] = extent / dims_[a];
+  }
+  // counting sort of spheres into cells
+  std::vector<int> cell_of(n);
+  cell_start_.assign(total + 1, 0);
+  for (int i = 0; i < n; ++i) {
+    const auto c = cell_coords(state.position[i]);
+    cell_of[i] = (c[2] * dims_[1] + c[1]) * dims_[0] + c[0];
+    ++cell_start_[cell_of[i] + 1];
+  }
+  for (std::int64_t c = 0; c < total; ++c) cell_start_[c + 1] += cell_start_[c];
+  cell_items_.resize(n);
+  std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (int i = 0; i < n; ++i) cell_items_[fill[cell_of[i]]++] = i;
+}
+
+template <class Visit>
+void NeighborSearch::for_each_sphere_near(const Vec3& p, Visit&& visit) const {
+  const auto c = cell_coords(p);
+  // the stencil along each axis, without repeats when a periodic axis has < 3 cells
+  std::array<std::array<int, 3>, 3> axis_cells{};
+  std::array<int, 3> axis_count{};
+  for (int a = 0; a < 3; ++a) {
+    int count = 0;
+    for (int off = -1; off <= 1; ++off) {
+      int v = c[a] + off;
+      if (wrap.periodic[a]) {
+        v = (v % dims_[a] + dims_[a]) % dims_[a];
+      } else if (v < 0 || v >= dims_[a]) {
+        continue;
+      }
+      bool seen = false;
+      for (int k = 0; k < count; ++k) seen |= axis_cells[a][k] == v;
+      if (!seen) axis_cells[a][count++] = v;
+    }
+    axis_count[a] = count;
+  }
+  for (int iz = 0; iz < axis_count[2]; ++iz)
+    for (int iy = 0; iy < axis_count[1]; ++iy)
+      for (int ix = 0; ix < axis_count[0]; ++ix) {
+        const int cell = (axis_cells[2][iz] * dims_[1] + axis_cells[1][iy]) * dims_[0] + axis_cells[0][ix];
+        for (int k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) visit(cell_items_[k]);
+      }
+}
+
+void NeighborSearch::build(const Scene& scene, State& state, int threads) {
+  const int n = scene.sphere_count;
+  const double skin = scene.numerics.skin;
+
+  // wrap free spheres back into the periodic box
+  for (int i = 0; i < n; ++i)
+    for (int a = 0; a < 3; ++a)
+      if (wrap.periodic[a]) {
+        const double rel = state.position[i][a] - scene.domain.lo[a];
+        state.position[i][a] -= wrap.length[a] * std::floor(rel * wrap.inv_length[a]);
+      }
+  bin_spheres(scene, state);
+
+  // sphere-sphere pairs, j > i, never two frozen spheres
+  PairList spheres;
+  spheres.row_particle.resize(n);
+  for (int i = 0; i < n; ++i) spheres.row_particle[i] = i;
+  build_rows(n, threads, spheres, [&](int i, std::vector<int>& out) {
+    const Vec3& xi = state.position[i];
+    const double ri = scene.radius[i];
+    const bool frozen_i = scene.frozen[i] != 0;
+    for_each_sphere_near(xi, [&](int j) {
+      if (j <= i || (frozen_i && scene.frozen[j])) return;
+      Vec3 dx = xi - state.position[j];
+      wrap.minimum_image(dx);
+      const double reach = ri + scene.radius[j] + skin;
+      if (dx.squaredNorm() < reach * reach) out.push_back(j);
+    });
+  });
+  carry_history(sphere_pairs, spheres);
+  sphere_pairs = std::move(spheres);
+
+  // members: move all to their body's pose, keep those with a sphere within reach
+  const int first_member = n;
+  const int members = scene.particle_count() - n;
+  for (size_t b = 0; b < scene.bodies.size(); ++b) sync_members(scene, state, static_cast<int>(b));
+  PairList member_list;
+  member_list.row_particle.resize(members);
+  for (int m = 0; m < members; ++m) member_list.row_particle[m] = first_member + m;
+  build_rows(members, threads, member_list, [&](int row, std::vector<int>& out) {
+    const int m = first_member + row;
+    const Vec3& xm = state.position[m];
+    const double rm = scene.radius[m];
+    for_each_sphere_near(xm, [&](int j) {
+      Vec3 dx = xm - state.position[j];
+      wrap.minimum_image(dx);
+      const double reach = rm + scene.radius[j] + skin;
+      if (dx.squaredNorm() < reach * reach) out.push_back(j);
+    });
+  });
+  drop_empty_rows(member_list);
+  carry_history(member_pairs, member_list);
+  member_pairs = std::move(member_list);
+  for (auto& active : active_members) active.clear();
+  for (int r = 0; r < member_pairs.rows(); ++r) {
+    const int m = member_pairs.row_particle[r];
+    active_members[scene.body[m]].push_back(m);
+  }
+
+  // references for the next rebuild check
+  reference_position.assign(state.position.begin(), state.position.begin() + n);
+  for (size_t b = 0; b < scene.bodies.size(); ++b)
+    body_reference_[b] = {state.bodies[b].position, state.bodies[b].orientation};
+  ++builds;
+}
+
+bool NeighborSearch::needs_rebuild(const Scene& scene, const State& state,
+                                   double max_sphere_shift_sq) const {
+  const double half_skin = 0.5 * scene.numerics.skin;
+  if (max_sphere_shift_sq > half_skin * half_skin) return true;
+  for (size_t b = 0; b < scene.bodies.size(); ++b) {
+    const BodyState& bs = state.bodies[b];
+    const Pose& ref = body_reference_[b];
+    const Quat rel = bs.orientation * ref.orientation.conjugate();
+    const double angle = 2.0 * std::atan2(rel.vec().norm(), std::abs(rel.w()));
+    const double shift = (bs.position - ref.position).norm() + angle * scene.bodies[b].reach;
+    if (shift > half_skin) return true;
+  }
+  return false;
+}
+
+}  // namespace dem

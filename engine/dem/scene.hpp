@@ -1,0 +1,100 @@
+#pragma once
+// A compiled scene: the constant part of a simulation, derived once from a
+// SceneDesc. Compiling decides which effects the scene needs, so the contact
+// kernel can be chosen once and a disabled effect costs nothing per contact.
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "dem/scene_desc.hpp"
+#include "dem/state.hpp"
+
+namespace dem {
+
+// A description that cannot be simulated (recoverable: the caller reports it).
+class SceneError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Effects the contact kernel and step loop need for this scene.
+struct Effects {
+  bool cohesion = false;             // some pair that can meet has kc > 0
+  bool rolling = false;              // some pair that can meet has mu_r > 0
+  bool restitution_damping = false;  // dashpots from a coefficient of restitution
+  std::array<bool, 3> periodic{false, false, false};
+  bool bodies = false;
+  bool frozen = false;
+  bool walls = false;
+  bool gravity = false;
+
+  bool any_periodic() const { return periodic[0] || periodic[1] || periodic[2]; }
+  // e.g. "hertz tangential_history cohesion rolling periodic_xy bodies frozen gravity"
+  std::string describe() const;
+};
+
+// Coefficients of one material pair, ready for the kernel.
+struct PairCoefficients {
+  double kn, kt;        // eq. 1, 3
+  double damp_n, damp_t;  // cn, ct (paper form) or c(e) (restitution form)
+  double mu_c, mu_r, kc;
+};
+
+struct Scene {
+  // per particle (same indexing as State)
+  std::vector<double> radius;
+  std::vector<double> mass;              // 0 for frozen particles and body members
+  std::vector<double> inv_mass;          // 0 likewise
+  std::vector<double> inv_inertia;       // 1 / (0.4 m R^2), 0 likewise
+  std::vector<double> contact_inv_mass;  // 1/m for m* (member: 1/M_body, frozen: 0)
+  std::vector<int> material;
+  std::vector<int> body;                 // owning body, -1 for a sphere
+  std::vector<unsigned char> frozen;
+  std::vector<int> source_index;         // index in SceneDesc::spheres, or member index in its body
+  int sphere_count = 0;                  // spheres occupy [0, sphere_count), members follow
+
+  struct Body {
+    std::string name;
+    int member_begin = 0, member_end = 0;
+    std::vector<Vec3> member_offsets;  // body frame, from the centre of mass
+    double mass = 1.0;
+    Vec3 principal_inertia = Vec3::Ones();  // body frame is the principal frame
+    DofLocks locks;
+    bool gravity = true;
+    double reach = 0.0;  // largest |offset| + member radius
+  };
+  std::vector<Body> bodies;
+
+  struct Wall {
+    std::string name;
+    Vec3 normal;
+    int material;
+    std::optional<PressureServo> servo;
+  };
+  std::vector<Wall> walls;
+
+  int material_count = 0;
+  std::vector<PairCoefficients> pairs;  // [a * material_count + b]
+  std::vector<Material> materials;
+
+  Effects effects;
+  Box domain;
+  Vec3 gravity = Vec3::Zero();
+  Numerics numerics;
+  double rayleigh_time = 0.0;     // of the smallest free particle
+  double max_free_radius = 0.0;
+  double max_member_radius = 0.0;
+
+  int particle_count() const { return static_cast<int>(radius.size()); }
+  const PairCoefficients& pair(int a, int b) const { return pairs[a * material_count + b]; }
+};
+
+// Compiles a description into a scene and its initial state. Throws SceneError
+// with a message naming the offending item and values.
+struct CompiledScene {
+  Scene scene;
+  State state;
+};
+CompiledScene compile(const SceneDesc& desc);
+
+}  // namespace dem

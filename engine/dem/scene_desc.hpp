@@ -1,0 +1,98 @@
+#pragma once
+// Plain description structs with defaults: what a user builds, before compiling
+// it into a Scene (after MuJoCo's model/data split). No behaviour here.
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dem/material.hpp"
+#include "dem/types.hpp"
+
+namespace dem {
+
+struct SphereDesc {
+  Vec3 position = Vec3::Zero();
+  Vec3 velocity = Vec3::Zero();
+  Vec3 spin = Vec3::Zero();
+  double radius = 0.0;
+  int material = 0;
+  bool frozen = false;  // frozen particles never move and act as infinitely heavy walls
+};
+
+// Which of a rigid body's six degrees of freedom are held fixed (world axes).
+struct DofLocks {
+  std::array<bool, 3> translation{false, false, false};
+  std::array<bool, 3> rotation{false, false, false};
+  bool any_rotation() const { return rotation[0] || rotation[1] || rotation[2]; }
+};
+
+// A rigid clump of member spheres that never touch each other.
+struct BodyDesc {
+  std::string name;
+  std::vector<Vec3> member_positions;  // world frame, at the initial pose
+  std::vector<double> member_radii;
+  int material = 0;
+  double mass = 1.0;
+  Vec3 center_of_mass = Vec3::Zero();   // world frame
+  Mat3 inertia = Mat3::Identity();      // about the centre of mass, world axes at the initial pose
+  Vec3 velocity = Vec3::Zero();
+  Vec3 spin = Vec3::Zero();
+  DofLocks locks;
+  bool gravity = true;
+};
+
+// A pressure servo: moves the wall along its normal so the total normal force
+// on it approaches target_pressure * area (for compacting a bed at 5 kPa).
+struct PressureServo {
+  double target_pressure = 5000.0;  // Pa
+  double area = 0.0;                // m^2
+  double max_speed = 0.05;          // m/s, cap on the wall's speed
+  // wall speed = max_speed * clamp(gain * (target - force)/target, -1, 1)
+  double gain = 1.0;
+};
+
+// An analytic plane; particles on the side `normal` points to are inside.
+struct PlaneWallDesc {
+  std::string name;
+  Vec3 point = Vec3::Zero();
+  Vec3 normal = Vec3::UnitZ();
+  int material = 0;
+  Vec3 velocity = Vec3::Zero();  // a prescribed translation (ignored when servoed)
+  std::optional<PressureServo> servo;
+};
+
+// Effects a scene may switch off even when its materials call for them (ablations).
+struct EffectOverrides {
+  bool allow_cohesion = true;
+  bool allow_rolling = true;
+};
+
+struct Numerics {
+  double dt = 3e-5;                     // s
+  double skin = 0.0;                    // Verlet skin, m; 0 = 10 % of the smallest free diameter
+  double max_rayleigh_fraction = 0.5;   // refuse dt above this fraction of T_R
+  double max_overlap_fraction = 0.5;    // guard: overlap / smaller radius
+  int check_every = 1;                  // run the stability guards every n steps
+};
+
+struct SceneDesc {
+  std::vector<Material> materials;
+  // pair_laws[a * materials.size() + b]: the law between materials a and b
+  // (symmetric; set with set_pair_law).
+  std::vector<ContactLaw> pair_laws;
+  std::vector<SphereDesc> spheres;
+  std::vector<BodyDesc> bodies;
+  std::vector<PlaneWallDesc> walls;
+  Box domain;                                      // particles must stay inside (except periodic axes wrap)
+  std::array<bool, 3> periodic{false, false, false};
+  Vec3 gravity{0.0, 0.0, -9.81};
+  Numerics numerics;
+  EffectOverrides effects;
+
+  int add_material(const Material& m);
+  void set_pair_law(int a, int b, const ContactLaw& law);
+  const ContactLaw& pair_law(int a, int b) const;
+};
+
+}  // namespace dem

@@ -1,0 +1,67 @@
+#pragma once
+// The engine's front door: a compiled scene, its state, and the step loop.
+//
+//   dem::World world(desc);            // compiles; throws SceneError on a bad scene
+//   dem::StepStatus s = world.run(n);  // stops at the first failed guard
+//
+#include <cstdint>
+#include <functional>
+
+#include "dem/forces.hpp"
+#include "dem/guards.hpp"
+#include "dem/neighbors.hpp"
+#include "dem/scene.hpp"
+
+namespace dem {
+
+// Wall seconds spent in each stage of the step loop since construction.
+struct StageTimes {
+  double integrate = 0, members = 0, neighbors = 0, forces = 0, bodies = 0, guards = 0;
+  double total() const { return integrate + members + neighbors + forces + bodies + guards; }
+};
+
+class World {
+ public:
+  // Called every step after the contact forces, before they reach the bodies:
+  // controllers set BodyState::external_force / external_torque here.
+  using Controller = std::function<void(const Scene&, State&)>;
+
+  explicit World(const SceneDesc& desc, int threads = 0);  // 0: OpenMP's default
+  explicit World(CompiledScene compiled, int threads = 0);
+
+  StepStatus step();
+  StepStatus run(std::int64_t steps);  // stops early on a failed guard
+
+  const Scene& scene() const { return scene_; }
+  const State& state() const { return state_; }
+  State& state() { return state_; }
+  const NeighborSearch& neighbors() const { return neighbors_; }
+  const ContactSummary& last_contacts() const { return contacts_; }
+  int threads() const { return threads_; }
+  const StageTimes& stage_times() const { return times_; }
+
+  // Also re-applies the body forces now, so the first half kick already sees it.
+  void set_controller(Controller controller);
+
+  // Moves every body member (not only the active ones) to its body's pose.
+  void sync_all_members();
+  // Translational plus rotational kinetic energy of the free spheres.
+  double sphere_kinetic_energy() const;
+  // FNV-1a hash of the whole state, contact history included (determinism tests).
+  std::uint64_t state_hash() const;
+
+ private:
+  void setup();
+  void apply_body_forces();
+
+  Scene scene_;
+  State state_;
+  NeighborSearch neighbors_;
+  ForceWorkspace work_;
+  ContactSummary contacts_;
+  Controller controller_;
+  int threads_ = 1;
+  StageTimes times_;
+};
+
+}  // namespace dem
