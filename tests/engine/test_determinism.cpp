@@ -1,0 +1,56 @@
+// Determinism (same scene, seed and thread count: bit-identical state) and the
+// long-run stability of a settled bed with the paper's nearly undamped material.
+#include <catch2/catch.hpp>
+
+#include "dem/world.hpp"
+#include "pour.hpp"
+
+TEST_CASE("same scene, same seed, same thread count: bit-identical state", "[engine][determinism]") {
+  for (int threads : {1, 2}) {
+    const dem::SceneDesc d = fixtures::poured_block(/*seed=*/11, /*layers=*/4);
+    dem::World a(d, threads), b(d, threads);
+    REQUIRE(a.run(3000).ok());
+    REQUIRE(b.run(3000).ok());
+    INFO("threads = " << threads);
+    CHECK(a.state_hash() == b.state_hash());
+    CHECK(a.neighbors().builds > 1);  // the run crossed list rebuilds
+  }
+  // a different seed really is a different state (the hash sees the difference)
+  dem::World c(fixtures::poured_block(12, 4), 1), d(fixtures::poured_block(11, 4), 1);
+  REQUIRE(c.run(10).ok());
+  REQUIRE(d.run(10).ok());
+  CHECK(c.state_hash() != d.state_hash());
+}
+
+TEST_CASE("a settled bed of the paper's nearly undamped soil stays quiet over a long run",
+          "[engine][stability]") {
+  // cn = ct = 0.3 1/(m s) is a damping ratio near 1e-9 (PAPER.md §1b): only sliding
+  // and rolling friction dissipate, and elastic ringing never fully dies. What must
+  // hold is that the energy stays bounded and small, not that it reaches zero.
+  dem::World world(fixtures::poured_block(3, 12), 1);  // 108 spheres, dt = 3e-5 s
+  REQUIRE(world.run(33333).ok());                      // 1 s: poured and settled
+  double mass = 0.0, diameter = 0.0;
+  const int n = world.scene().sphere_count;
+  for (int i = 0; i < n; ++i) {
+    mass += world.scene().mass[i];
+    diameter += 2.0 * world.scene().radius[i] / n;
+  }
+  // scale: lifting every sphere by one mean diameter
+  const double lift_energy = mass * 9.81 * diameter;
+  // 3 s more, sampled every 0.01 s. Caged rattlers bounce almost elastically and
+  // surface grains shift now and then, so the energy flickers; over six seeds the
+  // peak stayed below 6e-4 and the means below 2e-4 of the lift energy.
+  double peak = 0.0, first_third = 0.0, last_third = 0.0;
+  const int samples = 300;
+  for (int k = 0; k < samples; ++k) {
+    REQUIRE(world.run(333).ok());
+    const double e = world.sphere_kinetic_energy() / lift_energy;
+    peak = std::max(peak, e);
+    if (k < samples / 3) first_third += e / (samples / 3);
+    if (k >= 2 * samples / 3) last_third += e / (samples / 3);
+  }
+  INFO("KE / lift energy: peak " << peak << ", mean of first third " << first_third
+                                 << ", of last third " << last_third);
+  CHECK(peak < 1e-3);                       // small: rms speed below ~1 cm/s
+  CHECK(last_third < 3.0 * first_third);    // bounded: no growth
+}

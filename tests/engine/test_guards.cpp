@@ -1,0 +1,82 @@
+// Stability guards, each triggered on purpose: the time-step limit at compile
+// time, and non-finite values, excessive overlap and leaving the domain while stepping.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+
+#include "dem/world.hpp"
+#include "scene_fixtures.hpp"
+
+using dem::Vec3;
+using Catch::Matchers::Contains;
+
+TEST_CASE("a time step above the allowed fraction of the Rayleigh time is refused",
+          "[engine][guards]") {
+  dem::SceneDesc d = fixtures::soil_scene(dem::ContactLaw{}, 5e-5);
+  d.spheres.push_back({Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), 2e-3, 0, false});
+  // T_R(R = 2 mm) = 6.6e-5 s (PAPER.md §1): 5e-5 s is 0.76 of it, above 0.5
+  const double t_r = dem::rayleigh_time(d.materials[0], 2e-3);
+  CHECK(t_r == Approx(6.6e-5).epsilon(0.01));
+  CHECK_THROWS_WITH(dem::World(d, 1), Contains("5e-05") && Contains("Rayleigh time") &&
+                                          Contains("6.6") && Contains("0.5"));
+  d.numerics.max_rayleigh_fraction = 0.8;  // a study may allow more, knowingly
+  CHECK_NOTHROW(dem::World(d, 1));
+  d.numerics.dt = 3e-5;  // the paper's 45 %
+  d.numerics.max_rayleigh_fraction = 0.5;
+  CHECK_NOTHROW(dem::World(d, 1));
+}
+
+TEST_CASE("a non-finite value stops the run and names the particle", "[engine][guards]") {
+  dem::SceneDesc d = fixtures::soil_scene(fixtures::elastic_law());
+  d.spheres.push_back({Vec3(0.01, 0, 0), Vec3::Zero(), Vec3::Zero(), 2e-3, 0, false});
+  d.spheres.push_back({Vec3(-0.01, 0, 0), Vec3::Zero(), Vec3::Zero(), 2e-3, 0, false});
+  dem::World world(d, 1);
+  REQUIRE(world.run(10).ok());
+  world.state().velocity[1].y() = std::numeric_limits<double>::quiet_NaN();
+  const dem::StepStatus s = world.step();
+  CHECK(s.failed == dem::Check::kNonFinite);
+  CHECK(s.particle == 1);
+  CHECK(s.step == 11);
+  CHECK_THAT(s.message, Contains("non-finite") && Contains("step 11") && Contains("particle 1"));
+}
+
+TEST_CASE("an overlap beyond half the smaller radius stops the run", "[engine][guards]") {
+  dem::SceneDesc d = fixtures::soil_scene(fixtures::elastic_law());
+  // 3 mm and 2 mm spheres whose centres are 3.9 mm apart: overlap 1.1 mm = 0.55 of 2 mm
+  d.spheres.push_back({Vec3(0, 0, 0), Vec3::Zero(), Vec3::Zero(), 3e-3, 0, false});
+  d.spheres.push_back({Vec3(3.9e-3, 0, 0), Vec3::Zero(), Vec3::Zero(), 2e-3, 0, false});
+  dem::World world(d, 1);
+  const dem::StepStatus s = world.step();
+  CHECK(s.failed == dem::Check::kExcessiveOverlap);
+  CHECK(s.value == Approx(0.55).epsilon(1e-3));
+  CHECK(s.limit == 0.5);
+  CHECK(((s.particle == 0 && s.other == 1) || (s.particle == 1 && s.other == 0)));
+  CHECK_THAT(s.message, Contains("overlap with particle") && Contains("0.549"));
+}
+
+TEST_CASE("a particle leaving the domain stops the run at the step it left", "[engine][guards]") {
+  dem::SceneDesc d = fixtures::soil_scene(fixtures::elastic_law(), 1e-5);
+  d.domain = {Vec3(-0.1, -0.1, -0.1), Vec3(0.1, 0.1, 0.1)};
+  // 0.995 mm from the +x face at 1 m/s: out during step 100 (99.5 steps of 1e-5 m)
+  d.spheres.push_back({Vec3(0.099005, 0, 0), Vec3(1.0, 0, 0), Vec3::Zero(), 2e-3, 0, false});
+  dem::World world(d, 1);
+  const dem::StepStatus s = world.run(1000);
+  CHECK(s.failed == dem::Check::kLeftDomain);
+  CHECK(s.step == 100);
+  CHECK(s.position.x() > 0.1);
+  CHECK(s.velocity.x() == Approx(1.0));
+  CHECK_THAT(s.message, Contains("x = ") && Contains("outside the domain"));
+}
+
+TEST_CASE("a description that cannot be simulated is a SceneError naming the item",
+          "[engine][guards]") {
+  dem::SceneDesc d = fixtures::soil_scene(fixtures::elastic_law());
+  d.spheres.push_back({Vec3(0.5, 0, 0), Vec3::Zero(), Vec3::Zero(), 2e-3, 0, false});
+  CHECK_THROWS_AS(dem::World(d, 1), dem::SceneError);
+  CHECK_THROWS_WITH(dem::World(d, 1), Contains("sphere 0") && Contains("outside the domain"));
+  d.spheres[0] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), -1.0, 0, false};
+  CHECK_THROWS_WITH(dem::World(d, 1), Contains("sphere 0 has radius"));
+  d.spheres[0].radius = 1e-3;
+  d.spheres[0].material = 3;
+  CHECK_THROWS_WITH(dem::World(d, 1), Contains("material 3"));
+}

@@ -1,0 +1,116 @@
+// Neighbour search: periodic images, history across rebuilds, members near soil.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+
+#include "dem/world.hpp"
+#include "scene_fixtures.hpp"
+
+using dem::Vec3;
+
+TEST_CASE("spheres touch across a periodic boundary and nowhere else", "[engine][neighbors]") {
+  dem::ContactLaw law = fixtures::elastic_law();
+  dem::SceneDesc d = fixtures::soil_scene(law);
+  d.domain = {Vec3(0, 0, 0), Vec3(0.02, 0.02, 0.02)};
+  const double r = 1e-3;
+  // 0.5 mm from either x face: 1 mm apart through the boundary, overlap 1 mm
+  d.spheres.push_back({Vec3(0.0005, 0.01, 0.01), Vec3::Zero(), Vec3::Zero(), r, 0, false});
+  d.spheres.push_back({Vec3(0.0195, 0.01, 0.01), Vec3::Zero(), Vec3::Zero(), r, 0, false});
+  SECTION("periodic in x") {
+    d.periodic = {true, false, false};
+    dem::World world(d, 1);
+    const double overlap = 1e-3, r_eff = 0.5 * r;
+    const double hertz = law.kn * std::sqrt(r_eff * overlap) * overlap;
+    const int near_lo = world.state().position[0].x() < 0.01 ? 0 : 1;
+    CHECK(world.state().force[near_lo].x() == Approx(hertz).epsilon(1e-12));
+    CHECK(world.state().force[1 - near_lo].x() == Approx(-hertz).epsilon(1e-12));
+    CHECK(world.scene().effects.periodic[0]);
+  }
+  SECTION("not periodic") {
+    dem::World world(d, 1);
+    CHECK(world.state().force[0].norm() == 0.0);
+    CHECK(world.last_contacts().contacts == 0);
+  }
+}
+
+TEST_CASE("a sphere crossing a periodic face is wrapped and keeps colliding elastically",
+          "[engine][neighbors]") {
+  dem::SceneDesc d = fixtures::soil_scene(fixtures::elastic_law(), 2e-7);
+  d.domain = {Vec3(0, 0, 0), Vec3(0.02, 0.02, 0.02)};
+  d.periodic = {true, true, false};
+  const double r = 1e-3;
+  // the fast one leaves through x = 0.02 and meets the slow one from behind x = 0
+  d.spheres.push_back({Vec3(0.0195, 0.01, 0.01), Vec3(0.8, 0, 0), Vec3::Zero(), r, 0, false});
+  d.spheres.push_back({Vec3(0.0025, 0.01, 0.01), Vec3(-0.2, 0, 0), Vec3::Zero(), r, 0, false});
+  dem::World world(d, 1);
+  const int fast = world.state().velocity[0].x() > 0 ? 0 : 1;
+  const double energy0 = world.sphere_kinetic_energy();
+  bool collided = false;
+  for (int s = 0; s < 8000; ++s) {
+    REQUIRE(world.step().ok());
+    collided |= world.last_contacts().contacts > 0;
+  }
+  CHECK(collided);
+  CHECK(world.state().position[fast].x() < 0.01);  // wrapped to the low side
+  // equal masses, elastic, head-on: the velocities swap
+  CHECK(world.state().velocity[fast].x() == Approx(-0.2).epsilon(1e-4));
+  CHECK(world.state().velocity[1 - fast].x() == Approx(0.8).epsilon(1e-4));
+  CHECK(world.sphere_kinetic_energy() == Approx(energy0).epsilon(1e-6));
+}
+
+namespace {
+// A small random heap of paper-material spheres on a floor, with a chosen skin.
+dem::SceneDesc heap(double skin) {
+  dem::ContactLaw law;  // the paper's soil-soil row
+  dem::SceneDesc d = fixtures::soil_scene(law, 2e-5);
+  d.gravity = Vec3(0, 0, -9.81);
+  d.domain = {Vec3(-0.05, -0.05, -0.01), Vec3(0.05, 0.05, 0.2)};
+  d.walls.push_back({"floor", Vec3::Zero(), Vec3::UnitZ(), 0, Vec3::Zero(), std::nullopt});
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> diam(4e-3, 8e-3), jitter(-5e-4, 5e-4);
+  for (int k = 0; k < 64; ++k) {
+    const Vec3 x(0.0105 * (k % 4) + jitter(rng), 0.0105 * ((k / 4) % 4) + jitter(rng), 0.005 + 0.0105 * (k / 16));
+    d.spheres.push_back({x, Vec3::Zero(), Vec3::Zero(), 0.5 * diam(rng), 0, false});
+  }
+  d.numerics.skin = skin;
+  return d;
+}
+}  // namespace
+
+TEST_CASE("tangential history survives list rebuilds: the skin does not change the result",
+          "[engine][neighbors]") {
+  // A thin skin rebuilds often, a thick one rarely; if history were lost or a
+  // contact missed, trajectories would differ. Touching pairs are summed in the
+  // same order either way, so the two runs must agree bit for bit.
+  dem::World thin(heap(1e-4), 1), thick(heap(4e-3), 1);
+  REQUIRE(thin.run(5000).ok());
+  REQUIRE(thick.run(5000).ok());
+  CHECK(thin.neighbors().builds > 5 * thick.neighbors().builds);
+  double worst = 0.0;
+  for (int i = 0; i < thin.scene().sphere_count; ++i)
+    worst = std::max(worst, (thin.state().position[i] - thick.state().position[i]).norm());
+  CHECK(worst == 0.0);
+}
+
+TEST_CASE("only body members near spheres are active", "[engine][neighbors]") {
+  dem::SceneDesc d = fixtures::soil_scene(fixtures::elastic_law(0.5), 1e-5);
+  d.spheres.push_back({Vec3(0, 0, 0), Vec3::Zero(), Vec3::Zero(), 2e-3, 0, true});
+  dem::BodyDesc rod;
+  rod.name = "rod";
+  for (int k = 0; k < 50; ++k) {  // members from z = 4.5 mm upwards, 2 mm apart
+    rod.member_positions.push_back(Vec3(0, 0, 4.5e-3 + 2e-3 * k));
+    rod.member_radii.push_back(2e-3);
+  }
+  rod.center_of_mass = Vec3(0, 0, 4.5e-3 + 49e-3);
+  rod.mass = 0.05;
+  rod.inertia = Vec3(1e-5, 1e-5, 1e-7).asDiagonal();
+  rod.gravity = false;
+  d.bodies.push_back(rod);
+  dem::World world(d, 1);
+  const auto& active = world.neighbors().active_members[0];
+  // reach = r_sphere + r_member + skin = 4 mm + skin: the lowest member (4.5 mm) is
+  // in, members 4 mm further up cannot be
+  REQUIRE(!active.empty());
+  CHECK(active.size() <= 2);
+  CHECK(world.scene().source_index[active.front()] == 0);
+}
