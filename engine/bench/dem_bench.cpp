@@ -1,0 +1,112 @@
+// dem_bench: throughput of the engine on a settled bed of the paper's soil.
+//
+//   dem_bench --particles 37000 --steps 2000 --threads 2
+//
+// Builds a periodic 0.1 m x 0.1 m box of N spheres (diameters uniform in 4-8 mm,
+// Table 2 material, plane floor, gravity), pours and settles it (not timed), then
+// times S steps. The last line is `particle-steps/s: <number>`.
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+#include <omp.h>
+
+#include <fstream>
+#include <string>
+
+#include "dem/world.hpp"
+#include "terra/lattice_pour.hpp"
+
+namespace {
+
+double resident_megabytes() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key) {
+    if (key == "VmRSS:") {
+      double kb = 0;
+      status >> kb;
+      return kb / 1024.0;
+    }
+    std::getline(status, key);
+  }
+  return 0.0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Times the DEM engine on a settled bed of the paper's soil"};
+  int particles = 37000, threads = 2;
+  long steps = 2000;
+  double settle_time = 1.0, dt = 3e-5;
+  unsigned seed = 1;
+  app.add_option("--particles", particles, "number of soil spheres")->check(CLI::PositiveNumber);
+  app.add_option("--steps", steps, "timed steps")->check(CLI::PositiveNumber);
+  app.add_option("--threads", threads, "OpenMP threads")->check(CLI::PositiveNumber);
+  app.add_option("--settle-time", settle_time, "simulated seconds of pouring before timing");
+  app.add_option("--dt", dt, "time step, s");
+  app.add_option("--seed", seed, "random seed of the pour");
+  CLI11_PARSE(app, argc, argv);
+
+  terra::LatticePourParams pour;
+  pour.side_x = pour.side_y = 0.1;
+  pour.particles = particles;
+  pour.seed = seed;
+  pour.dt = dt;
+  const double rss_before = resident_megabytes();
+  dem::World world(terra::lattice_pour(pour), threads);
+
+  // pour and settle, untimed
+  const auto settle_steps = static_cast<long>(settle_time / dt);
+  const double settle_start = omp_get_wtime();
+  const dem::StepStatus settled = world.run(settle_steps);
+  if (!settled.ok()) {
+    fmt::print(stderr, "dem_bench: the pour failed: {}\n", settled.message);
+    return 1;
+  }
+  const double settle_wall = omp_get_wtime() - settle_start;
+  const double max_height = [&] {
+    double z = 0;
+    for (int i = 0; i < world.scene().sphere_count; ++i) z = std::max(z, world.state().position[i].z());
+    return z;
+  }();
+  fmt::print("scene: {} spheres, 0.1 m x 0.1 m periodic, bed top {:.3f} m, {}\n", particles,
+             max_height, world.scene().effects.describe());
+  fmt::print("settle: {:.2f} s simulated in {:.1f} s wall, kinetic energy {:.3e} J\n", settle_time,
+             settle_wall, world.sphere_kinetic_energy());
+
+  // timed steps
+  const dem::StageTimes before = world.stage_times();
+  const auto builds_before = world.neighbors().builds;
+  double contact_sum = 0;
+  const double start = omp_get_wtime();
+  for (long s = 0; s < steps; ++s) {
+    const dem::StepStatus st = world.step();
+    if (!st.ok()) {
+      fmt::print(stderr, "dem_bench: step failed: {}\n", st.message);
+      return 1;
+    }
+    contact_sum += world.last_contacts().contacts;
+  }
+  const double wall = omp_get_wtime() - start;
+  const dem::StageTimes& after = world.stage_times();
+  const double timed_steps = static_cast<double>(steps);
+  const double mean_contacts = contact_sum / timed_steps;
+  const double rate = particles * timed_steps / wall;
+
+  fmt::print("threads: {}\n", threads);
+  fmt::print("steps: {} in {:.3f} s wall ({:.1f} steps/s)\n", steps, wall, timed_steps / wall);
+  fmt::print("contacts per step: {:.0f} ({:.2f} per particle); neighbour pairs: {}\n", mean_contacts,
+             2.0 * mean_contacts / particles, world.neighbors().sphere_pairs.pair_count());
+  fmt::print("ns per contact (wall x threads): {:.1f}\n", wall * threads * 1e9 / contact_sum);
+  fmt::print("neighbour rebuilds during timing: {}\n", world.neighbors().builds - builds_before);
+  fmt::print("stages (share of step time): integrate {:.1f} %, neighbours {:.1f} %, forces {:.1f} %, "
+             "guards {:.1f} %\n",
+             100 * (after.integrate - before.integrate) / wall,
+             100 * (after.neighbors - before.neighbors) / wall,
+             100 * (after.forces - before.forces) / wall, 100 * (after.guards - before.guards) / wall);
+  fmt::print("memory: {:.1f} MB resident for the scene, {:.0f} bytes per particle\n",
+             resident_megabytes() - rss_before,
+             (resident_megabytes() - rss_before) * 1048576.0 / particles);
+  fmt::print("particle-steps/s: {:.4g}\n", rate);
+  return 0;
+}
