@@ -39,12 +39,14 @@ int main(int argc, char** argv) {
   long steps = 2000;
   double settle_time = 1.0, dt = 3e-5;
   unsigned seed = 1;
+  double skin = 0.0;
   app.add_option("--particles", particles, "number of soil spheres")->check(CLI::PositiveNumber);
   app.add_option("--steps", steps, "timed steps")->check(CLI::PositiveNumber);
   app.add_option("--threads", threads, "OpenMP threads")->check(CLI::PositiveNumber);
   app.add_option("--settle-time", settle_time, "simulated seconds of pouring before timing");
   app.add_option("--dt", dt, "time step, s");
   app.add_option("--seed", seed, "random seed of the pour");
+  app.add_option("--skin", skin, "Verlet skin, m (0: the engine's default)");
   CLI11_PARSE(app, argc, argv);
 
   terra::LatticePourParams pour;
@@ -53,7 +55,9 @@ int main(int argc, char** argv) {
   pour.seed = seed;
   pour.dt = dt;
   const double rss_before = resident_megabytes();
-  dem::World world(terra::lattice_pour(pour), threads);
+  dem::SceneDesc desc = terra::lattice_pour(pour);
+  desc.numerics.skin = skin;
+  dem::World world(desc, threads);
 
   // pour and settle, untimed
   const auto settle_steps = static_cast<long>(settle_time / dt);
@@ -71,8 +75,11 @@ int main(int argc, char** argv) {
   }();
   fmt::print("scene: {} spheres, 0.1 m x 0.1 m periodic, bed top {:.3f} m, {}\n", particles,
              max_height, world.scene().effects.describe());
-  fmt::print("settle: {:.2f} s simulated in {:.1f} s wall, kinetic energy {:.3e} J\n", settle_time,
-             settle_wall, world.sphere_kinetic_energy());
+  double max_speed = 0.0;
+  for (int i = 0; i < world.scene().sphere_count; ++i)
+    max_speed = std::max(max_speed, world.state().velocity[i].norm());
+  fmt::print("settle: {:.2f} s simulated in {:.1f} s wall, kinetic energy {:.3e} J, max speed {:.3g} m/s\n",
+             settle_time, settle_wall, world.sphere_kinetic_energy(), max_speed);
 
   // timed steps
   const dem::StageTimes before = world.stage_times();
@@ -93,7 +100,7 @@ int main(int argc, char** argv) {
   const double mean_contacts = contact_sum / timed_steps;
   const double rate = particles * timed_steps / wall;
 
-  fmt::print("threads: {}\n", threads);
+  fmt::print("threads: {}, skin {:.2g} m\n", threads, world.scene().numerics.skin);
   fmt::print("steps: {} in {:.3f} s wall ({:.1f} steps/s)\n", steps, wall, timed_steps / wall);
   fmt::print("contacts per step: {:.0f} ({:.2f} per particle); neighbour pairs: {}\n", mean_contacts,
              2.0 * mean_contacts / particles, world.neighbors().sphere_pairs.pair_count());

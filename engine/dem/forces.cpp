@@ -46,25 +46,26 @@ struct ContactView {
   const int* __restrict material;
   const double* __restrict contact_inv_mass;
   const PairCoefficients* __restrict pairs;
+  const Vec3* __restrict image_shift;
   int material_count;
   double dt;
-  PeriodicWrap wrap;
 
   ContactView(const Scene& sc, const State& st, const PeriodicWrap& w)
       : position(st.position.data()), velocity(st.velocity.data()), spin(st.spin.data()),
         radius(sc.radius.data()), material(sc.material.data()),
         contact_inv_mass(sc.contact_inv_mass.data()), pairs(sc.pairs.data()),
-        material_count(sc.material_count), dt(sc.numerics.dt), wrap(w) {}
+        image_shift(w.image_shift.data()), material_count(sc.material_count), dt(sc.numerics.dt) {}
 };
 
 template <bool kCohesion, bool kRolling, bool kRestitution, bool kPeriodic>
 struct Kernel {
   // Contact between particle i and sphere j (eqs. 1-6). Returns false when apart
   // (and drops the history). f_i is the force on i; j gets -f_i.
-  DEM_KERNEL static bool pair(const ContactView& cv, int i, int j, Vec3& shear, bool advance,
-                              Vec3& f_i, Vec3& t_i, Vec3& t_j, double& overlap_ratio) {
+  DEM_KERNEL static bool pair(const ContactView& cv, int i, int j, std::uint8_t image,
+                              Vec3& shear, bool advance, Vec3& f_i, Vec3& t_i, Vec3& t_j,
+                              double& overlap_ratio) {
     Vec3 dx = cv.position[i] - cv.position[j];
-    if constexpr (kPeriodic) cv.wrap.minimum_image(dx);
+    if constexpr (kPeriodic) dx += cv.image_shift[image];
     const double ri = cv.radius[i], rj = cv.radius[j];
     const double rsum = ri + rj;
     const double r2 = dx.squaredNorm();
@@ -76,10 +77,13 @@ struct Kernel {
     const double inv_r = 1.0 / r;
     const Vec3 n = dx * inv_r;
     const double d = rsum - r;
-    const double r_eff = ri * rj / rsum;
+    // R* = ri rj / rsum and m* = 1 / (1/mi + 1/mj) from a single division
+    const double inv_mass_sum = cv.contact_inv_mass[i] + cv.contact_inv_mass[j];
+    const double inv_both = 1.0 / (rsum * inv_mass_sum);
+    const double r_eff = ri * rj * inv_mass_sum * inv_both;
+    const double m_eff = rsum * inv_both;
     const double p = std::sqrt(r_eff * d);
     const PairCoefficients& c = cv.pairs[cv.material[i] * cv.material_count + cv.material[j]];
-    const double m_eff = 1.0 / (cv.contact_inv_mass[i] + cv.contact_inv_mass[j]);
     const double kn_p = c.kn * p, kt_p = c.kt * p;
     double gamma_n, gamma_t;
     if constexpr (kRestitution) {
@@ -125,6 +129,7 @@ struct Kernel {
                    Tally& tally) {
     const int* __restrict partner = list.partner.data();
     const int* __restrict offsets = list.offsets.data();
+    const std::uint8_t* __restrict image = list.image.data();
     Vec3* __restrict shear = list.shear.data();
     for (int r = begin; r < end; ++r) {
       const int i = list.row_particle[r];
@@ -134,7 +139,7 @@ struct Kernel {
         const int j = partner[k];
         Vec3 f, t_i, t_j;
         double ratio;
-        if (!pair(cv, i, j, shear[k], advance, f, t_i, t_j, ratio)) continue;
+        if (!pair(cv, i, j, image[k], shear[k], advance, f, t_i, t_j, ratio)) continue;
         fi += f;
         ti += t_i;
         buf_f[j] -= f;

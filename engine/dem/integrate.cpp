@@ -56,7 +56,9 @@ void move_walls(const Scene& sc, State& st, double dt) {
       // (into the particles) while they push less than the target
       const PressureServo& s = *wall.servo;
       const double target = s.target_pressure * s.area;
-      const double error = std::clamp(s.gain * (target - ws.normal_force) / target, -1.0, 1.0);
+      const double blend = s.filter_time > 0 ? std::min(1.0, dt / s.filter_time) : 1.0;
+      ws.filtered_force += blend * (ws.normal_force - ws.filtered_force);
+      const double error = std::clamp(s.gain * (target - ws.filtered_force) / target, -1.0, 1.0);
       ws.velocity = wall.normal * (s.max_speed * error);
     }
     ws.point += dt * ws.velocity;

@@ -56,6 +56,17 @@ void carry_history(const PairList& old, PairList& fresh) {
   }
 }
 
+// Records each pair's periodic image at the build.
+void assign_images(PairList& list, const State& state, const PeriodicWrap& wrap) {
+  list.image.assign(list.partner.size(), 13);  // 13: no shift
+  if (!(wrap.periodic[0] || wrap.periodic[1] || wrap.periodic[2])) return;
+  for (int r = 0; r < list.rows(); ++r) {
+    const Vec3& xi = state.position[list.row_particle[r]];
+    for (int k = list.offsets[r]; k < list.offsets[r + 1]; ++k)
+      list.image[k] = wrap.image_code(xi - state.position[list.partner[k]]);
+  }
+}
+
 // Keeps only the rows that have partners.
 void drop_empty_rows(PairList& list) {
   PairList kept;
@@ -76,6 +87,10 @@ void NeighborSearch::init(const Scene& scene) {
   wrap.periodic = scene.effects.periodic;
   wrap.length = scene.domain.size();
   wrap.inv_length = wrap.length.cwiseInverse();
+  for (int code = 0; code < 27; ++code) {
+    const Vec3 s(code % 3 - 1, (code / 3) % 3 - 1, code / 9 - 1);
+    wrap.image_shift[code] = -s.cwiseProduct(wrap.length);
+  }
   double max_sphere_r = 0.0;
   for (int i = 0; i < scene.sphere_count; ++i) max_sphere_r = std::max(max_sphere_r, scene.radius[i]);
   cutoff_cell_ = std::max(2.0 * max_sphere_r, max_sphere_r + scene.max_member_radius) +
@@ -88,10 +103,12 @@ void NeighborSearch::init(const Scene& scene) {
 std::array<int, 3> NeighborSearch::cell_coords(const Vec3& p) const {
   std::array<int, 3> c{};
   for (int a = 0; a < 3; ++a) {
-    int v = static_cast<int>(std::floor((p[a] - origin_[a]) / cell_size_[a]));
+    int v = static_cast<int>(std::floor((p[a] - origin_[a]) * inv_cell_size_[a]));
     if (wrap.periodic[a]) {
-      v %= dims_[a];
+      // positions are wrapped at the build, so at most one box away
       if (v < 0) v += dims_[a];
+      if (v >= dims_[a]) v -= dims_[a];
+      v = std::clamp(v, 0, dims_[a] - 1);
     } else {
       v = std::clamp(v, 0, dims_[a] - 1);
     }
@@ -123,6 +140,7 @@ void NeighborSearch::bin_spheres(const Scene& scene, const State& state) {
     total *= dims_[a];
     origin_[a] = start;
     cell_size_[a] = extent / dims_[a];
+    inv_cell_size_[a] = 1.0 / cell_size_[a];
   }
   // counting sort of spheres into cells
   std::vector<int> cell_of(n);
@@ -136,6 +154,11 @@ void NeighborSearch::bin_spheres(const Scene& scene, const State& state) {
   cell_items_.resize(n);
   std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
   for (int i = 0; i < n; ++i) cell_items_[fill[cell_of[i]]++] = i;
+  binned_.resize(n);
+  for (int k = 0; k < n; ++k) {
+    const int i = cell_items_[k];
+    binned_[k] = {state.position[i], scene.radius[i], i, scene.frozen[i]};
+  }
 }
 
 template <class Visit>
@@ -146,25 +169,32 @@ void NeighborSearch::for_each_sphere_near(const Vec3& p, Visit&& visit) const {
   std::array<int, 3> axis_count{};
   for (int a = 0; a < 3; ++a) {
     int count = 0;
-    for (int off = -1; off <= 1; ++off) {
-      int v = c[a] + off;
-      if (wrap.periodic[a]) {
-        v = (v % dims_[a] + dims_[a]) % dims_[a];
-      } else if (v < 0 || v >= dims_[a]) {
-        continue;
+    const int n = dims_[a];
+    if (n < 3 && wrap.periodic[a]) {
+      for (int v = 0; v < n; ++v) axis_cells[a][count++] = v;
+    } else {
+      for (int off = -1; off <= 1; ++off) {
+        int v = c[a] + off;
+        if (wrap.periodic[a]) {
+          v = v < 0 ? v + n : (v >= n ? v - n : v);
+        } else if (v < 0 || v >= n) {
+          continue;
+        }
+        axis_cells[a][count++] = v;
       }
-      bool seen = false;
-      for (int k = 0; k < count; ++k) seen |= axis_cells[a][k] == v;
-      if (!seen) axis_cells[a][count++] = v;
     }
     axis_count[a] = count;
   }
+  const int* __restrict start = cell_start_.data();
+  const Binned* __restrict items = binned_.data();
   for (int iz = 0; iz < axis_count[2]; ++iz)
-    for (int iy = 0; iy < axis_count[1]; ++iy)
+    for (int iy = 0; iy < axis_count[1]; ++iy) {
+      const int row = (axis_cells[2][iz] * dims_[1] + axis_cells[1][iy]) * dims_[0];
       for (int ix = 0; ix < axis_count[0]; ++ix) {
-        const int cell = (axis_cells[2][iz] * dims_[1] + axis_cells[1][iy]) * dims_[0] + axis_cells[0][ix];
-        for (int k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) visit(cell_items_[k]);
+        const int cell = row + axis_cells[0][ix];
+        for (int k = start[cell]; k < start[cell + 1]; ++k) visit(items[k]);
       }
+    }
 }
 
 void NeighborSearch::build(const Scene& scene, State& state, int threads) {
@@ -184,19 +214,21 @@ void NeighborSearch::build(const Scene& scene, State& state, int threads) {
   PairList spheres;
   spheres.row_particle.resize(n);
   for (int i = 0; i < n; ++i) spheres.row_particle[i] = i;
+  const Vec3* __restrict pos = state.position.data();
+  const double* __restrict radius = scene.radius.data();
   build_rows(n, threads, spheres, [&](int i, std::vector<int>& out) {
-    const Vec3& xi = state.position[i];
-    const double ri = scene.radius[i];
+    const Vec3 xi = pos[i];
+    const double ri_skin = radius[i] + skin;
     const bool frozen_i = scene.frozen[i] != 0;
-    for_each_sphere_near(xi, [&](int j) {
-      if (j <= i || (frozen_i && scene.frozen[j])) return;
-      Vec3 dx = xi - state.position[j];
-      wrap.minimum_image(dx);
-      const double reach = ri + scene.radius[j] + skin;
-      if (dx.squaredNorm() < reach * reach) out.push_back(j);
+    // captures by value: loads through a captured reference could alias out's storage
+    for_each_sphere_near(xi, [=, &out, &w = wrap](const Binned& b) {
+      if (b.index <= i || (frozen_i && b.frozen)) return;
+      const double reach = ri_skin + b.radius;
+      if (w.distance_sq(xi, b.position) < reach * reach) out.push_back(b.index);
     });
   });
   carry_history(sphere_pairs, spheres);
+  assign_images(spheres, state, wrap);
   sphere_pairs = std::move(spheres);
 
   // members: move all to their body's pose, keep those with a sphere within reach
@@ -208,17 +240,16 @@ void NeighborSearch::build(const Scene& scene, State& state, int threads) {
   for (int m = 0; m < members; ++m) member_list.row_particle[m] = first_member + m;
   build_rows(members, threads, member_list, [&](int row, std::vector<int>& out) {
     const int m = first_member + row;
-    const Vec3& xm = state.position[m];
-    const double rm = scene.radius[m];
-    for_each_sphere_near(xm, [&](int j) {
-      Vec3 dx = xm - state.position[j];
-      wrap.minimum_image(dx);
-      const double reach = rm + scene.radius[j] + skin;
-      if (dx.squaredNorm() < reach * reach) out.push_back(j);
+    const Vec3 xm = pos[m];
+    const double rm_skin = radius[m] + skin;
+    for_each_sphere_near(xm, [=, &out, &w = wrap](const Binned& b) {
+      const double reach = rm_skin + b.radius;
+      if (w.distance_sq(xm, b.position) < reach * reach) out.push_back(b.index);
     });
   });
   drop_empty_rows(member_list);
   carry_history(member_pairs, member_list);
+  assign_images(member_list, state, wrap);
   member_pairs = std::move(member_list);
   for (auto& active : active_members) active.clear();
   for (int r = 0; r < member_pairs.rows(); ++r) {

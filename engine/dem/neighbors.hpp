@@ -20,6 +20,9 @@ struct PairList {
   std::vector<int> offsets;       // rows + 1
   std::vector<int> partner;       // sphere index, ascending within a row
   std::vector<Vec3> shear;        // tangential history (PAPER.md eq. 3, delta s_t)
+  // periodic image of the partner, fixed at the build (positions wrap only then):
+  // the kernel adds PeriodicWrap::image_shift[image[k]] instead of rounding per contact
+  std::vector<std::uint8_t> image;
 
   int rows() const { return static_cast<int>(row_particle.size()); }
   int pair_count() const { return static_cast<int>(partner.size()); }
@@ -30,9 +33,41 @@ struct PeriodicWrap {
   std::array<bool, 3> periodic{false, false, false};
   Vec3 length = Vec3::Ones();
   Vec3 inv_length = Vec3::Ones();
+  std::array<Vec3, 27> image_shift{};  // code (sx+1) + 3 (sy+1) + 9 (sz+1) -> -s * length
+
+  // Shortest image of one component. Wrapped positions are less than a box apart, so
+  // one conditional shift usually does; rounding (slow without SSE4.1) is the fallback.
+  static inline double wrap_component(double v, double length, double inv_length) {
+    const double half = 0.5 * length;
+    if (v > half) {
+      v -= length;
+    } else if (v < -half) {
+      v += length;
+    }
+    if (v > half || v < -half) v -= length * std::floor(v * inv_length + 0.5);
+    return v;
+  }
+  // Squared shortest-image distance, in scalars: writing single components of an
+  // Eigen vector then reading it whole stalls on store forwarding in a hot loop.
+  inline double distance_sq(const Vec3& a, const Vec3& b) const {
+    double dx = a.x() - b.x(), dy = a.y() - b.y(), dz = a.z() - b.z();
+    if (periodic[0]) dx = wrap_component(dx, length[0], inv_length[0]);
+    if (periodic[1]) dy = wrap_component(dy, length[1], inv_length[1]);
+    if (periodic[2]) dz = wrap_component(dz, length[2], inv_length[2]);
+    return dx * dx + dy * dy + dz * dz;
+  }
   inline void minimum_image(Vec3& dx) const {
     for (int a = 0; a < 3; ++a)
-      if (periodic[a]) dx[a] -= length[a] * std::floor(dx[a] * inv_length[a] + 0.5);
+      if (periodic[a]) dx[a] = wrap_component(dx[a], length[a], inv_length[a]);
+  }
+  // The image code that turns x_i - x_j into its shortest periodic image.
+  std::uint8_t image_code(const Vec3& dx) const {
+    int code = 0, stride = 1;
+    for (int a = 0; a < 3; ++a, stride *= 3) {
+      const int s = periodic[a] ? static_cast<int>(std::lround((dx[a] - wrap_component(dx[a], length[a], inv_length[a])) * inv_length[a])) : 0;
+      code += (s + 1) * stride;
+    }
+    return static_cast<std::uint8_t>(code);
   }
 };
 
@@ -64,8 +99,17 @@ class NeighborSearch {
   // cell grid over the spheres' bounding box
   Vec3 origin_ = Vec3::Zero();
   Vec3 cell_size_ = Vec3::Ones();
+  Vec3 inv_cell_size_ = Vec3::Ones();
   std::array<int, 3> dims_{1, 1, 1};
   std::vector<int> cell_start_, cell_items_;
+  // per cell item, in cell order: the candidate loop streams through these
+  struct Binned {
+    Vec3 position;
+    double radius;
+    int index;
+    int frozen;
+  };
+  std::vector<Binned> binned_;
   double cutoff_cell_ = 0.0;
 
   void bin_spheres(const Scene& scene, const State& state);

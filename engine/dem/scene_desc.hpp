@@ -48,8 +48,11 @@ struct PressureServo {
   double target_pressure = 5000.0;  // Pa
   double area = 0.0;                // m^2
   double max_speed = 0.05;          // m/s, cap on the wall's speed
-  // wall speed = max_speed * clamp(gain * (target - force)/target, -1, 1)
+  // wall speed = max_speed * clamp(gain * (target - force)/target, -1, 1), where
+  // force is the measured force low-pass filtered over filter_time: grains rattling
+  // against the wall would otherwise make the servo hunt at full speed
   double gain = 1.0;
+  double filter_time = 2e-3;  // s
 };
 
 // An analytic plane; particles on the side `normal` points to are inside.
@@ -70,7 +73,7 @@ struct EffectOverrides {
 
 struct Numerics {
   double dt = 3e-5;                     // s
-  double skin = 0.0;                    // Verlet skin, m; 0 = 10 % of the smallest free diameter
+  double skin = 0.0;                    // Verlet skin, m; 0 = half the largest free radius
   double max_rayleigh_fraction = 0.5;   // refuse dt above this fraction of T_R
   double max_overlap_fraction = 0.5;    // guard: overlap / smaller radius
   int check_every = 1;                  // run the stability guards every n steps

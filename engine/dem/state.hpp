@@ -28,6 +28,7 @@ struct WallState {
   Vec3 point = Vec3::Zero();
   Vec3 velocity = Vec3::Zero();
   double normal_force = 0.0;  // total force the particles push the wall with, along -normal
+  double filtered_force = 0.0;  // what a pressure servo acts on
 };
 
 struct State {
