@@ -15,9 +15,12 @@ target_link_libraries(dem PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE wheels
 # terra: the wheel-soil scenes, ordinary users of the dem API (PAPER.md §3-6).
 add_library(terra STATIC
   terra/lattice_pour.cpp
+  terra/settle.cpp
+  terra/soil_bed.cpp
+  terra/bed_file.cpp
 )
 target_include_directories(terra PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(terra PUBLIC dem PRIVATE wheelsoil_options)
+target_link_libraries(terra PUBLIC dem dem_io PRIVATE wheelsoil_options)
 
 # dem_io: HDF5 files (beds, checkpoints, time series, snapshots).
 add_library(dem_io STATIC

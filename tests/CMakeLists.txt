@@ -17,5 +17,6 @@ function(wheelsoil_add_test name)
 endfunction()
 
 add_subdirectory(engine)
+add_subdirectory(terra)
 add_subdirectory(io)
 add_subdirectory(campaign)

@@ -3,14 +3,13 @@
 #include <cmath>
 #include <random>
 
-#include "terra/paper_material.hpp"
 
 namespace terra {
 
 dem::SceneDesc lattice_pour(const LatticePourParams& p) {
   dem::SceneDesc d;
-  d.add_material(paper_soil());
-  d.set_pair_law(0, 0, paper_soil_soil_law());
+  d.add_material(p.material);
+  d.set_pair_law(0, 0, p.law);
   d.periodic = {true, true, false};
   d.numerics.dt = p.dt;
   d.gravity = dem::Vec3(0, 0, -9.81);

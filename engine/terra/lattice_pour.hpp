@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "dem/scene_desc.hpp"
+#include "terra/paper_material.hpp"
 
 namespace terra {
 
@@ -16,9 +17,12 @@ struct LatticePourParams {
   double initial_speed = 0.05;     // random horizontal speeds, m/s, to break symmetry
   std::uint64_t seed = 1;
   double dt = 3e-5;
+  dem::Material material = paper_soil();
+  dem::ContactLaw law = paper_soil_soil_law();  // also between the spheres and the floor
 };
 
-// A scene with the paper's soil material, a plane floor, gravity and periodic x, y.
+// A scene with the given soil material (one material: soil and floor), a plane floor,
+// gravity and periodic x, y.
 dem::SceneDesc lattice_pour(const LatticePourParams& p);
 
 }  // namespace terra

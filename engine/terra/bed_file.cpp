@@ -1,0 +1,179 @@
+#include "terra/bed_file.hpp"
+
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+#include "dem/version.hpp"
+#include "io/hdf5_file.hpp"
+
+namespace terra {
+
+namespace {
+
+std::uint64_t fnv1a(const void* data, std::size_t n, std::uint64_t h = 1469598103934665603ULL) {
+  const auto* c = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < n; ++i) h = (h ^ c[i]) * 1099511628211ULL;
+  return h;
+}
+
+std::string hex(std::uint64_t v) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
+  return buf;
+}
+
+// %.17g round-trips a double exactly
+std::string exact(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+void settle_fields(std::ostringstream& os, const std::string& stage, const SettleCriterion& c) {
+  os << stage << ".energy_fraction=" << exact(c.energy_fraction) << "\n"
+     << stage << ".hold_time=" << exact(c.hold_time) << "\n"
+     << stage << ".min_time=" << exact(c.min_time) << "\n"
+     << stage << ".max_time=" << exact(c.max_time) << "\n"
+     << stage << ".check_interval=" << exact(c.check_interval) << "\n"
+     << stage << ".servo_tolerance=" << exact(c.servo_tolerance) << "\n";
+}
+
+}  // namespace
+
+std::string bed_key_text(const BlockParams& b, const BedParams& bed) {
+  std::ostringstream os;
+  os << "engine_version=" << dem::kEngineVersion << "\n"
+     << "block.side=" << exact(b.side) << "\nblock.height=" << exact(b.height)
+     << "\nblock.overfill=" << exact(b.overfill) << "\nblock.min_diameter=" << exact(b.min_diameter)
+     << "\nblock.max_diameter=" << exact(b.max_diameter) << "\nmaterial.density=" << exact(b.material.density)
+     << "\nmaterial.shear_modulus=" << exact(b.material.shear_modulus)
+     << "\nmaterial.poisson_ratio=" << exact(b.material.poisson_ratio) << "\nlaw.kn=" << exact(b.law.kn)
+     << "\nlaw.kt=" << exact(b.law.kt) << "\nlaw.cn=" << exact(b.law.cn) << "\nlaw.ct=" << exact(b.law.ct)
+     << "\nlaw.mu_c=" << exact(b.law.mu_c) << "\nlaw.mu_r=" << exact(b.law.mu_r) << "\nlaw.kc=" << exact(b.law.kc)
+     << "\nlaw.damping=" << static_cast<int>(b.law.damping) << "\nlaw.restitution=" << exact(b.law.restitution)
+     << "\nblock.compaction_pressure=" << exact(b.compaction_pressure) << "\nblock.lid_speed=" << exact(b.lid_speed)
+     << "\nblock.dt=" << exact(b.dt) << "\nblock.seed=" << b.seed << "\n";
+  settle_fields(os, "pour_settle", b.pour_settle);
+  settle_fields(os, "compress_settle", b.compress_settle);
+  settle_fields(os, "relax_settle", b.relax_settle);
+  os << "bed.width=" << exact(bed.width) << "\nbed.length=" << exact(bed.length) << "\nbed.depth=" << exact(bed.depth)
+     << "\nbed.profile.amplitude=" << exact(bed.profile.amplitude)
+     << "\nbed.profile.wavenumber=" << exact(bed.profile.wavenumber)
+     << "\nbed.profile.phase=" << exact(bed.profile.phase)
+     << "\nbed.frozen_thickness=" << exact(bed.frozen_thickness) << "\n";
+  return os.str();
+}
+
+std::string bed_key(const BlockParams& block, const BedParams& bed) {
+  const std::string text = bed_key_text(block, bed);
+  return hex(fnv1a(text.data(), text.size()));
+}
+
+std::uint64_t bed_content_hash(const SoilBed& bed) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (const auto& s : bed.spheres) {
+    h = fnv1a(s.position.data(), 3 * sizeof(double), h);
+    h = fnv1a(&s.radius, sizeof(double), h);
+    const unsigned char frozen = s.frozen ? 1 : 0;
+    h = fnv1a(&frozen, 1, h);
+    h = fnv1a(&s.material, sizeof(int), h);
+  }
+  return h;
+}
+
+void save_bed(const std::string& path, const SoilBed& bed, const std::string& key_text) {
+  const std::size_t n = bed.spheres.size();
+  std::vector<double> position(3 * n), radius(n);
+  std::vector<std::uint8_t> frozen(n);
+  std::vector<std::int32_t> material(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& s = bed.spheres[i];
+    for (int a = 0; a < 3; ++a) position[3 * i + a] = s.position[a];
+    radius[i] = s.radius;
+    frozen[i] = s.frozen ? 1 : 0;
+    material[i] = s.material;
+  }
+  // write to a temporary name and rename: a crash never leaves a half bed under the real name
+  const std::string partial = path + ".partial";
+  {
+    auto file = dem::io::Hdf5File::create(partial);
+    file.write_matrix("/spheres/position", position, n, 3);
+    file.write("/spheres/radius", radius);
+    file.write("/spheres/frozen", frozen);
+    file.write("/spheres/material", material);
+    file.write_attribute("/", "key_text", key_text);
+    file.write_attribute("/", "bed_key", hex(fnv1a(key_text.data(), key_text.size())));
+    file.write_attribute("/", "content_hash", hex(bed_content_hash(bed)));
+    file.write_attribute("/", "engine_version", dem::kEngineVersion);
+    const BedParams& p = bed.params;
+    file.write_attribute("/", "width", p.width);
+    file.write_attribute("/", "length", p.length);
+    file.write_attribute("/", "depth", p.depth);
+    file.write_attribute("/", "profile_amplitude", p.profile.amplitude);
+    file.write_attribute("/", "profile_wavenumber", p.profile.wavenumber);
+    file.write_attribute("/", "profile_phase", p.profile.phase);
+    file.write_attribute("/", "frozen_thickness", p.frozen_thickness);
+    file.write_attribute("/", "material_density", bed.material.density);
+    file.write_attribute("/", "material_shear_modulus", bed.material.shear_modulus);
+    file.write_attribute("/", "material_poisson_ratio", bed.material.poisson_ratio);
+    const BedFigures& f = bed.figures;
+    file.write_attribute("/", "particles", static_cast<std::int64_t>(f.particles));
+    file.write_attribute("/", "frozen", static_cast<std::int64_t>(f.frozen));
+    file.write_attribute("/", "bulk_density", f.bulk_density);
+    file.write_attribute("/", "solid_fraction", f.solid_fraction);
+    file.write_attribute("/", "coordination", f.coordination);
+    file.write_attribute("/", "build_seconds", f.build_seconds);
+  }
+  if (std::rename(partial.c_str(), path.c_str()) != 0)
+    throw std::runtime_error("could not rename " + partial + " to " + path);
+}
+
+LoadedBed load_bed(const std::string& path) {
+  auto file = dem::io::Hdf5File::open_read(path);
+  LoadedBed out;
+  SoilBed& bed = out.bed;
+  const auto position = file.read_matrix<double>("/spheres/position");
+  const auto radius = file.read<double>("/spheres/radius");
+  const auto frozen = file.read<std::uint8_t>("/spheres/frozen");
+  const auto material = file.read<std::int32_t>("/spheres/material");
+  const std::size_t n = radius.size();
+  if (position.rows != n || position.cols != 3 || frozen.size() != n || material.size() != n)
+    throw std::runtime_error(path + ": the sphere datasets have inconsistent sizes");
+  bed.spheres.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    auto& s = bed.spheres[i];
+    s.position = dem::Vec3(position.data[3 * i], position.data[3 * i + 1], position.data[3 * i + 2]);
+    s.radius = radius[i];
+    s.frozen = frozen[i] != 0;
+    s.material = material[i];
+  }
+  BedParams& p = bed.params;
+  p.width = file.read_attribute<double>("/", "width");
+  p.length = file.read_attribute<double>("/", "length");
+  p.depth = file.read_attribute<double>("/", "depth");
+  p.profile.amplitude = file.read_attribute<double>("/", "profile_amplitude");
+  p.profile.wavenumber = file.read_attribute<double>("/", "profile_wavenumber");
+  p.profile.phase = file.read_attribute<double>("/", "profile_phase");
+  p.frozen_thickness = file.read_attribute<double>("/", "frozen_thickness");
+  bed.material.name = "soil";
+  bed.material.density = file.read_attribute<double>("/", "material_density");
+  bed.material.shear_modulus = file.read_attribute<double>("/", "material_shear_modulus");
+  bed.material.poisson_ratio = file.read_attribute<double>("/", "material_poisson_ratio");
+  BedFigures& f = bed.figures;
+  f.particles = static_cast<int>(file.read_attribute<std::int64_t>("/", "particles"));
+  f.frozen = static_cast<int>(file.read_attribute<std::int64_t>("/", "frozen"));
+  f.bulk_density = file.read_attribute<double>("/", "bulk_density");
+  f.solid_fraction = file.read_attribute<double>("/", "solid_fraction");
+  f.coordination = file.read_attribute<double>("/", "coordination");
+  f.build_seconds = file.read_attribute<double>("/", "build_seconds");
+  out.key_text = file.read_attribute<std::string>("/", "key_text");
+  out.key = file.read_attribute<std::string>("/", "bed_key");
+  const std::string stored = file.read_attribute<std::string>("/", "content_hash");
+  if (stored != hex(bed_content_hash(bed)))
+    throw std::runtime_error(path + ": content hash " + hex(bed_content_hash(bed)) +
+                             " does not match the stored " + stored + " (corrupt or edited file)");
+  return out;
+}
+
+}  // namespace terra

@@ -1,0 +1,34 @@
+#pragma once
+// Soil beds saved and loaded as HDF5, with the parameters and hashes that made
+// them, so the campaign layer can cache one bed for every run that needs it.
+//
+//   /spheres/position  N x 3 (m)      /spheres/radius  N (m)
+//   /spheres/frozen    N (0/1)        /spheres/material N
+//   attributes on /: bed_key, key_text, content_hash, engine_version, figures, params
+#include <cstdint>
+#include <string>
+
+#include "terra/soil_bed.hpp"
+
+namespace terra {
+
+// The canonical text of every field that changes the bed's physics, one
+// "name=value" per line (values printed exactly), and its hash: the bed's key.
+std::string bed_key_text(const BlockParams& block, const BedParams& bed);
+std::string bed_key(const BlockParams& block, const BedParams& bed);  // 16 hex digits
+
+// FNV-1a 64 of the spheres' bytes: loading checks the file against it.
+std::uint64_t bed_content_hash(const SoilBed& bed);
+
+void save_bed(const std::string& path, const SoilBed& bed, const std::string& key_text);
+
+struct LoadedBed {
+  SoilBed bed;
+  std::string key_text;
+  std::string key;
+};
+// Throws dem::io::Hdf5Error for an unreadable file, std::runtime_error when the
+// content does not match its stored hash.
+LoadedBed load_bed(const std::string& path);
+
+}  // namespace terra

@@ -1,0 +1,81 @@
+#pragma once
+// The soil-bed procedure of PAPER.md §3: pour a periodic block, settle, compress
+// under a servoed lid, settle, remove the lid, relax; tile the block to the bed's
+// size; carve the surface to a profile at constant depth; freeze bottom and edges.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "dem/material.hpp"
+#include "dem/scene_desc.hpp"
+#include "terra/profile.hpp"
+#include "terra/settle.hpp"
+
+namespace terra {
+
+// Steps 1-2: one periodic block.
+struct BlockParams {
+  double side = 0.025;                      // m, square periodic cross-section
+  double height = 0.15;                     // m of settled soil wanted (before carving)
+  double overfill = 0.12;                   // pour this fraction more than wanted
+  double min_diameter = 4e-3, max_diameter = 8e-3;  // uniform in diameter (PAPER.md §2 reading)
+  dem::Material material;                   // default: Table 2 soil
+  dem::ContactLaw law;                      // default: Table 2 soil-soil row
+  double compaction_pressure = 5000.0;      // Pa (Table 2)
+  double lid_speed = 0.1;                   // m/s, servo speed cap
+  double dt = 3e-5;                         // s
+  std::uint64_t seed = 1;
+  SettleCriterion pour_settle, compress_settle, relax_settle;
+  BlockParams();
+};
+
+// Steps 3-5: the bed.
+struct BedParams {
+  double width = 0.3, length = 0.75, depth = 0.15;  // m (y, x, constant depth below the profile)
+  TerrainProfile profile;
+  double frozen_thickness = 0.0;  // m of bottom and edge layers frozen; 0: one largest diameter
+};
+
+// A settled periodic block, spheres relative to its own corner (z = 0 at its floor).
+struct SoilBlock {
+  std::vector<dem::SphereDesc> spheres;
+  double side = 0.0;
+  double fill_height = 0.0;  // equivalent height: particle volume / (side^2 x solid fraction)
+  double solid_fraction = 0.0;
+  SettleReport pour, compress, relax;
+  double lid_pressure = 0.0;    // Pa, mean over the end of the compression
+  double wall_seconds = 0.0;
+};
+
+struct BedFigures {
+  int particles = 0, frozen = 0;
+  double bulk_density = 0.0;       // kg/m^3: particle mass / bed volume
+  double solid_fraction = 0.0;     // particle volume / bed volume
+  double coordination = 0.0;       // mean contacts per particle
+  double build_seconds = 0.0;      // wall time to make the block and the bed
+};
+
+// A carved bed: x along travel in [0, length], y across in [0, width], the surface
+// at z = profile(x), the bottom at profile(x) - depth.
+struct SoilBed {
+  std::vector<dem::SphereDesc> spheres;
+  BedParams params;
+  dem::Material material;
+  BedFigures figures;
+};
+
+using Progress = std::function<void(const std::string&)>;
+
+// Steps 1-2. Throws std::runtime_error when a stage hits a failed guard, or the
+// block comes out lower than the carve needs (the message says what to raise).
+SoilBlock build_block(const BlockParams& params, int threads, const Progress& progress = {});
+
+// Steps 3-5, and the figures (coordination from a contact count of the bed).
+SoilBed tile_and_carve(const SoilBlock& block, const BedParams& params, const dem::Material& material,
+                       int threads);
+
+// The block height a bed needs: depth plus the profile's peak-to-peak, plus a grain.
+double required_block_height(const BedParams& bed, double max_diameter);
+
+}  // namespace terra
