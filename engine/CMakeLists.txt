@@ -15,6 +15,7 @@ target_link_libraries(dem PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE wheels
 # terra: the wheel-soil scenes, ordinary users of the dem API (PAPER.md §3-6).
 add_library(terra STATIC
   terra/lattice_pour.cpp
+  terra/wheel.cpp
   terra/window_stats.cpp terra/time_series.cpp terra/snapshot.cpp
   terra/settle.cpp
   terra/soil_bed.cpp
