@@ -20,6 +20,7 @@ add_library(terra STATIC
   terra/settle.cpp
   terra/soil_bed.cpp
   terra/bed_file.cpp
+  terra/wheel_test.cpp
 )
 target_include_directories(terra PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(terra PUBLIC dem dem_io PRIVATE wheelsoil_options)

@@ -1,0 +1,265 @@
+#include "terra/wheel_test.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "dem/bodies.hpp"
+#include "terra/measurements.hpp"
+#include "terra/paper_material.hpp"
+#include "terra/snapshot.hpp"
+#include "terra/time_series.hpp"
+
+namespace terra {
+
+const char* experiment_name(Experiment e) {
+  switch (e) {
+    case Experiment::kSlipDrive: return "slip_drive";
+    case Experiment::kDigging: return "digging";
+    case Experiment::kRoughDrive: return "rough_drive";
+  }
+  return "unknown";
+}
+
+WheelTestParams::WheelTestParams()
+    : wheel_soil(paper_wheel_soil_law()), soil_soil(paper_soil_soil_law()) {}
+
+std::pair<double, double> averaging_window(const WheelTestParams& p, const TerrainProfile& profile) {
+  const double end = p.rest_time + p.ramp_time + p.hold_time;
+  double length = std::min(p.window, p.hold_time);
+  if (p.experiment == Experiment::kRoughDrive && !profile.flat()) {
+    // a whole number of profile periods at the forward speed (PAPER.md §5)
+    const double period_time = profile.period() / p.forward_speed;
+    const int periods = static_cast<int>(std::floor(std::min(p.window, p.hold_time) / period_time + 1e-9));
+    if (periods < p.min_periods) {
+      std::ostringstream os;
+      os << "a rough-terrain run needs at least " << p.min_periods << " profile periods ("
+         << p.min_periods * period_time << " s at " << p.forward_speed << " m/s) in its window and hold, but "
+         << "window " << p.window << " s and hold " << p.hold_time << " s give " << periods;
+      throw std::invalid_argument(os.str());
+    }
+    length = periods * period_time;
+  }
+  return {end - length, end};
+}
+
+namespace {
+
+// The measured quantities, one column each (PAPER.md §5). Forces and torques are
+// averaged over the steps of each sample interval; poses are instantaneous.
+const std::vector<SeriesColumn>& columns() {
+  static const std::vector<SeriesColumn> c = {
+      {"time", "s", "simulated time"},
+      {"drawbar_pull", "N", "minus the controller's longitudinal force (PAPER.md §5), interval mean"},
+      {"torque", "N m", "controller torque about y holding the spin, interval mean"},
+      {"sinkage", "m", "eq. 7: z_profile(x_c) - (z_c - r), against the original profile"},
+      {"slip", "1", "eq. 8: (r w - v_x)/(r w) from interval-mean w and v_x"},
+      {"x", "m", "wheel centre x"},
+      {"z", "m", "wheel centre z"},
+      {"vx", "m/s", "forward speed, interval mean"},
+      {"spin", "rad/s", "spin about y, interval mean"},
+      {"contacts", "1", "wheel-soil contacts"},
+      {"soil_kinetic_energy", "J", "kinetic energy of the free soil"},
+      {"wall_per_sim_second", "s/s", "wall seconds per simulated second so far"},
+  };
+  return c;
+}
+
+dem::SceneDesc wheel_scene(const SoilBed& bed, const WheelSpec& wheel, const WheelTestParams& p,
+                           dem::Vec3& start) {
+  dem::SceneDesc d;
+  const int soil = d.add_material(bed.material);
+  const int steel = d.add_material(bed.material);  // members' own properties never enter
+  d.set_pair_law(soil, soil, p.soil_soil);
+  d.set_pair_law(soil, steel, p.wheel_soil);
+  d.set_pair_law(steel, steel, p.wheel_soil);
+  d.spheres = bed.spheres;
+  for (auto& s : d.spheres) s.material = soil;
+  const BedParams& bp = bed.params;
+  // placement: atop one end (digging: atop the centre), just above the highest grain under it
+  double max_d = 0.0;
+  for (const auto& s : bed.spheres) max_d = std::max(max_d, 2.0 * s.radius);
+  const double edge = bp.frozen_thickness > 0 ? bp.frozen_thickness : max_d;
+  const double x0 = p.start_x >= 0 ? p.start_x
+                    : p.experiment == Experiment::kDigging ? 0.5 * bp.length
+                                                           : edge + wheel.outer_radius + max_d;
+  double top = -1e9, z_lo = 1e9, z_hi = -1e9;
+  for (const auto& s : bed.spheres) {
+    z_lo = std::min(z_lo, s.position.z());
+    z_hi = std::max(z_hi, s.position.z());
+    if (std::abs(s.position.x() - x0) < wheel.outer_radius) top = std::max(top, s.position.z() + s.radius);
+  }
+  start = dem::Vec3(x0, 0.5 * bp.width, top + wheel.outer_radius + p.drop_gap);
+  dem::BodyDesc body = wheel.body;
+  const dem::Vec3 shift = start - body.center_of_mass;
+  for (auto& x : body.member_positions) x += shift;
+  body.center_of_mass += shift;
+  body.material = steel;
+  // motion in the x-z plane, rotation about y only (digging: x locked too)
+  body.locks.translation = {p.experiment == Experiment::kDigging, true, false};
+  body.locks.rotation = {true, false, true};
+  body.velocity.setZero();
+  body.spin.setZero();
+  d.bodies.push_back(std::move(body));
+  d.domain = {dem::Vec3(-0.2, -0.2, z_lo - 0.05), dem::Vec3(bp.length + 0.2, bp.width + 0.2, z_hi + 0.6)};
+  d.gravity = dem::Vec3(0, 0, -9.81);
+  d.numerics.dt = p.dt;
+  d.numerics.max_rayleigh_fraction = p.max_rayleigh_fraction;
+  d.effects = p.effects;
+  return d;
+}
+
+// What the controllers want at time t: rest, a linear ramp, then hold.
+struct Targets {
+  double speed, spin, slip;
+};
+Targets targets(const WheelTestParams& p, double radius, double t) {
+  const double f = std::clamp((t - p.rest_time) / std::max(p.ramp_time, 1e-12), 0.0, 1.0);
+  if (p.experiment == Experiment::kDigging) return {0.0, f * p.spin, 1.0};
+  const double v = f * p.forward_speed, s = f * p.slip;
+  return {v, spin_for_slip(radius, s, v), s};
+}
+
+}  // namespace
+
+WheelTestResult run_wheel_test(const SoilBed& bed, const WheelSpec& wheel, const WheelTestParams& p,
+                               int threads, const WheelTestOutputs& out) {
+  WheelTestResult result;
+  const auto window = averaging_window(p, bed.params.profile);
+  result.window_start = window.first;
+  result.window_end = window.second;
+  dem::Vec3 start;
+  dem::World world(wheel_scene(bed, wheel, p, start), threads);
+  const dem::Scene& sc = world.scene();
+  result.effects = sc.effects.describe();
+  result.soil_particles = sc.sphere_count;
+  result.wheel_members = sc.particle_count() - sc.sphere_count;
+
+  // the controllers act on the body every step (PAPER.md §5)
+  const double mass = sc.bodies[0].mass;
+  const double inertia_y = dem::world_inertia(sc.bodies[0], world.state().bodies[0])(1, 1);
+  const double dt_step = sc.numerics.dt;
+  ControllerGains gains = p.gains;
+  if (gains.force_per_speed_error <= 0) gains.force_per_speed_error = 0.25 * mass / dt_step;
+  if (gains.torque_per_spin_error <= 0) gains.torque_per_spin_error = 0.25 * inertia_y / dt_step;
+  if (gains.force_per_speed_error * dt_step / mass > 1.0 || gains.torque_per_spin_error * dt_step / inertia_y > 1.0) {
+    std::ostringstream os;
+    os << "controller gains too stiff for the time step: k_v dt / m = " << gains.force_per_speed_error * dt_step / mass
+       << ", k_w dt / I = " << gains.torque_per_spin_error * dt_step / inertia_y << " (at most 1)";
+    throw std::invalid_argument(os.str());
+  }
+  result.gains = gains;
+  struct Control {
+    double force = 0.0, torque = 0.0;
+  } control;
+  const double r = wheel.radius;
+  world.set_controller([&p, &control, gains, r](const dem::Scene&, dem::State& st) {
+    dem::BodyState& b = st.bodies[0];
+    const Targets want = targets(p, r, st.time);
+    control.force = p.experiment == Experiment::kDigging
+                        ? 0.0 : gains.force_per_speed_error * (want.speed - b.velocity.x());
+    control.torque = gains.torque_per_spin_error * (want.spin - b.spin.y());
+    b.external_force = dem::Vec3(control.force, 0, 0);
+    b.external_torque = dem::Vec3(0, control.torque, 0);
+  });
+
+  std::optional<TimeSeriesWriter> writer;
+  if (out.series) writer.emplace(*out.series, columns());
+  std::optional<SnapshotSeries> snapshots;
+  if (out.snapshot_dir) snapshots.emplace(*out.snapshot_dir);
+  std::vector<std::vector<double>> series(columns().size());
+
+  const double total = p.rest_time + p.ramp_time + p.hold_time;
+  const double dt = sc.numerics.dt;
+  const auto steps = static_cast<std::int64_t>(std::llround(total / dt));
+  const auto per_sample = std::max<std::int64_t>(1, std::llround(p.sample_interval / dt));
+  const auto per_snapshot = std::max<std::int64_t>(1, std::llround(out.snapshot_interval / dt));
+  double sum_force = 0, sum_torque = 0, sum_v = 0, sum_w = 0;
+  const double wall_start = omp_get_wtime();
+  result.status = {};
+  for (std::int64_t s = 1; s <= steps; ++s) {
+    result.status = world.step();
+    if (!result.status.ok()) break;
+    const dem::BodyState& b = world.state().bodies[0];
+    sum_force += control.force;
+    sum_torque += control.torque;
+    sum_v += b.velocity.x();
+    sum_w += b.spin.y();
+    if (s % per_sample == 0) {
+      const double n = static_cast<double>(per_sample);
+      const double t = world.state().time, v = sum_v / n, w = sum_w / n;
+      const double wall = omp_get_wtime() - wall_start;
+      const double row[] = {t,
+                            drawbar_pull(sum_force / n),
+                            sum_torque / n,
+                            sinkage(bed.params.profile, b.position.x(), b.position.z(), r),
+                            w != 0.0 ? slip(r, w, v) : 0.0,
+                            b.position.x(),
+                            b.position.z(),
+                            v,
+                            w,
+                            static_cast<double>(b.contacts),
+                            world.sphere_kinetic_energy(),
+                            wall / t};
+      for (size_t c = 0; c < series.size(); ++c) series[c].push_back(row[c]);
+      if (writer) writer->append(std::span<const double>(row, series.size()));
+      sum_force = sum_torque = sum_v = sum_w = 0;
+      if (out.progress) out.progress(t, total);
+    }
+    if (snapshots && s % per_snapshot == 0) {
+      world.sync_all_members();
+      snapshots->append(sc, world.state(), world.state().time);
+    }
+  }
+  if (writer) writer->close();
+  result.simulated_time = world.state().time;
+  result.wall_seconds = omp_get_wtime() - wall_start;
+  result.completed = result.status.ok();
+
+  // window statistics of every quantity
+  const std::vector<double>& time = series[0];
+  for (size_t c = 1; c < series.size(); ++c)
+    result.stats[columns()[c].name] = window_stats(time, series[c], window.first, window.second);
+
+  // did the controllers hold what was asked over the window?
+  const Targets want = targets(p, r, total);
+  for (size_t k = 0; k < time.size(); ++k) {
+    if (time[k] < window.first || time[k] > window.second) continue;
+    if (p.experiment == Experiment::kDigging) {
+      result.worst_speed_error = std::max(result.worst_speed_error, std::abs(series[8][k] - want.spin) / want.spin);
+    } else {
+      result.worst_slip_error = std::max(result.worst_slip_error, std::abs(series[4][k] - want.slip));
+      result.worst_speed_error =
+          std::max(result.worst_speed_error, std::abs(series[7][k] - want.speed) / want.speed);
+    }
+  }
+  result.tracking_ok = result.completed && result.worst_slip_error <= p.slip_tolerance &&
+                       result.worst_speed_error <= p.speed_tolerance;
+  std::ostringstream os;
+  os << "over the window, slip within " << result.worst_slip_error << " of " << want.slip
+     << " (tolerance " << p.slip_tolerance << "), "
+     << (p.experiment == Experiment::kDigging ? "spin" : "speed") << " within "
+     << 100 * result.worst_speed_error << " % (tolerance " << 100 * p.speed_tolerance << " %)";
+  result.tracking_message = os.str();
+
+  // digging: the series at the stated times too (nearest sample)
+  for (const char* name : {"torque", "sinkage"}) {
+    const size_t c = std::find_if(columns().begin(), columns().end(),
+                                  [&](const SeriesColumn& col) { return col.name == name; }) - columns().begin();
+    for (double t : p.report_times) {
+      double best = NAN, gap = INFINITY;
+      for (size_t k = 0; k < time.size(); ++k)
+        if (std::abs(time[k] - t) < gap) {
+          gap = std::abs(time[k] - t);
+          best = series[c][k];
+        }
+      result.at_times[name].push_back(best);
+    }
+  }
+  return result;
+}
+
+}  // namespace terra

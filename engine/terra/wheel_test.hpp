@@ -1,0 +1,98 @@
+#pragma once
+// The single-wheel experiments of PAPER.md §5-6 on a carved soil bed: a wheel
+// held at a forward speed and a slip (or a spin, when digging) by proportional
+// controllers, and the paper's measurements with their window statistics.
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dem/scene_desc.hpp"
+#include "dem/world.hpp"
+#include "terra/soil_bed.hpp"
+#include "terra/window_stats.hpp"
+
+namespace terra {
+
+enum class Experiment {
+  kSlipDrive,  // smooth-soil slip sweep (Table 4): rest, ramp slip, hold
+  kDigging,    // wheel digging (Table 5): x locked, ramp spin, hold
+  kRoughDrive, // rough terrain (Table 6): constant speed and slip over a profile
+};
+const char* experiment_name(Experiment e);
+
+// The wheel as a rigid body built around the origin (axis along y), with the radius
+// the paper's slip and sinkage use (without grousers, eqs. 7-8).
+struct WheelSpec {
+  dem::BodyDesc body;
+  double radius = 0.125;        // r in eqs. 7-8
+  double outer_radius = 0.13;   // with grousers: for placement
+};
+
+// P controllers (PAPER.md §5): torque = k_w (w_wanted - w), force = k_v (v_wanted - v).
+// 0 means automatic: k_v = 0.25 m / dt and k_w = 0.25 I_yy / dt, i.e. the velocity
+// error would decay by a quarter per step with no soil. That is stiff enough to hold
+// an 8 kg wheel within 0.01 slip and 2 % speed against ~5 N m and ~20 N of soil
+// fluctuation (k_v = 6.8e4 N s/m at dt = 3e-5 s), and far inside the explicit
+// stability limit k dt / m < 2. Larger gains than k dt / m = 1 are refused.
+struct ControllerGains {
+  double torque_per_spin_error = 0.0;  // N m per rad/s
+  double force_per_speed_error = 0.0;  // N per m/s
+};
+
+struct WheelTestParams {
+  Experiment experiment = Experiment::kSlipDrive;
+  double forward_speed = 0.01;  // m/s wanted (not used when digging)
+  double slip = 0.2;            // wanted slip, eq. 8 (not used when digging)
+  double spin = 0.3;            // rad/s wanted when digging
+  double rest_time = 0.5, ramp_time = 0.5, hold_time = 15.0;  // s
+  ControllerGains gains;
+  dem::ContactLaw wheel_soil;   // Table 2 wheel-soil row by default
+  dem::ContactLaw soil_soil;    // the bed's own law
+  double start_x = -1.0;        // wheel centre x; < 0: atop one end (digging: the centre)
+  double drop_gap = 0.002;      // m between the lowest grouser and the surface at start
+  // averaging window: the last `window` seconds; for a rough profile rounded down
+  // to a whole number of periods (at least `min_periods`) at the forward speed
+  double window = 5.0;
+  int min_periods = 2;
+  double sample_interval = 1e-3;  // s between recorded samples
+  double slip_tolerance = 0.01, speed_tolerance = 0.02;
+  std::vector<double> report_times;  // digging: values at these times too
+  double dt = 3e-5;
+  double max_rayleigh_fraction = 0.5;
+  dem::EffectOverrides effects;
+  WheelTestParams();
+};
+
+struct WheelTestOutputs {
+  std::optional<std::filesystem::path> series;  // HDF5 time series of every quantity
+  std::optional<std::filesystem::path> snapshot_dir;
+  double snapshot_interval = 0.5;  // s
+  std::function<void(double sim_time, double total_time)> progress;
+};
+
+struct WheelTestResult {
+  bool completed = false;         // ran to the end with every guard passing
+  dem::StepStatus status;         // the failing guard, if any
+  std::string effects;            // what the compiled scene simulated
+  int soil_particles = 0, wheel_members = 0;
+  double simulated_time = 0.0, wall_seconds = 0.0;
+  double window_start = 0.0, window_end = 0.0;
+  std::map<std::string, WindowStats> stats;  // drawbar_pull, torque, sinkage, slip, ...
+  std::map<std::string, std::vector<double>> at_times;  // digging: torque, sinkage at report_times
+  ControllerGains gains;          // as used (automatic ones resolved)
+  bool tracking_ok = false;
+  double worst_slip_error = 0.0, worst_speed_error = 0.0;
+  std::string tracking_message;
+};
+
+// The averaging window [start, end] for a run of these parameters on this profile;
+// throws std::invalid_argument when a rough run is too short for min_periods.
+std::pair<double, double> averaging_window(const WheelTestParams& p, const TerrainProfile& profile);
+
+WheelTestResult run_wheel_test(const SoilBed& bed, const WheelSpec& wheel, const WheelTestParams& params,
+                               int threads, const WheelTestOutputs& outputs = {});
+
+}  // namespace terra
