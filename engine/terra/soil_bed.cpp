@@ -69,7 +69,7 @@ void check_stage(const SettleReport& r, const std::string& stage) {
 }  // namespace
 
 double required_block_height(const BedParams& bed, double max_diameter) {
-  return bed.depth + 2.0 * std::abs(bed.profile.amplitude) + max_diameter;
+  return bed.depth + 2.0 * std::abs(bed.profile.amplitude) + 2.0 * max_diameter;
 }
 
 SoilBlock build_block(const BlockParams& p, int threads, const Progress& progress) {
@@ -152,8 +152,8 @@ SoilBed tile_and_carve(const SoilBlock& block, const BedParams& bp, const dem::M
   bed.material = material;
   const double thick = bp.frozen_thickness > 0 ? bp.frozen_thickness : max_d;
   const double A = std::abs(bp.profile.amplitude);
-  // the block's filled surface half a grain above the profile's crests
-  const double shift_z = A + 0.5 * max_d - block.fill_height;
+  // the block's filled surface one grain above the profile's crests
+  const double shift_z = A + max_d - block.fill_height;
   const int nx = static_cast<int>(std::ceil(bp.length / block.side));
   const int ny = static_cast<int>(std::ceil(bp.width / block.side));
   for (int ix = 0; ix < nx; ++ix)
@@ -163,12 +163,17 @@ SoilBed tile_and_carve(const SoilBlock& block, const BedParams& bp, const dem::M
         t.position += dem::Vec3(ix * block.side, iy * block.side, shift_z);
         const double x = t.position.x(), y = t.position.y(), z = t.position.z();
         if (x >= bp.length || y >= bp.width) continue;
-        // 4. carve: keep what lies between the profile and the constant depth below it
+        // 4. carve: keep the grains that lie wholly between the profile and the constant
+        // depth below it (by their tops and bottoms, so the surface is the profile itself
+        // and eq. 7's sinkage is measured from the grains' tops, not their centres)
         const double surface = bp.profile.height(x);
-        if (z > surface || z < surface - bp.depth) continue;
-        // 5. freeze the bottom layer and the x and y edges: they act as walls
-        t.frozen = z < surface - bp.depth + thick || x < thick || x > bp.length - thick ||
-                   y < thick || y > bp.width - thick;
+        if (z + t.radius > surface || z - t.radius < surface - bp.depth) continue;
+        // 5. freeze the bottom layer (grains whose bottoms lie within `thick` of the bed's
+        // bottom: a full grain-diameter band of centres for every size, no holes) and the
+        // x and y edges: they act as walls
+        const double above_bottom = (z - t.radius) - (surface - bp.depth);
+        t.frozen = above_bottom < thick || x < thick || x > bp.length - thick || y < thick ||
+                   y > bp.width - thick;
         bed.spheres.push_back(t);
       }
   // figures

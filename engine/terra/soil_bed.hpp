@@ -34,7 +34,7 @@ struct BlockParams {
 struct BedParams {
   double width = 0.3, length = 0.75, depth = 0.15;  // m (y, x, constant depth below the profile)
   TerrainProfile profile;
-  double frozen_thickness = 0.0;  // m of bottom and edge layers frozen; 0: one largest diameter
+  double frozen_thickness = 0.0;  // m of bottom and edge layers frozen; 0: the largest grain diameter present
 };
 
 // A settled periodic block, spheres relative to its own corner (z = 0 at its floor).
@@ -75,7 +75,7 @@ SoilBlock build_block(const BlockParams& params, int threads, const Progress& pr
 SoilBed tile_and_carve(const SoilBlock& block, const BedParams& params, const dem::Material& material,
                        int threads);
 
-// The block height a bed needs: depth plus the profile's peak-to-peak, plus a grain.
+// The block height a bed needs: depth plus the profile's peak-to-peak, plus two grains.
 double required_block_height(const BedParams& bed, double max_diameter);
 
 }  // namespace terra

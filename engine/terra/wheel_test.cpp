@@ -27,6 +27,16 @@ const char* experiment_name(Experiment e) {
 WheelTestParams::WheelTestParams()
     : wheel_soil(paper_wheel_soil_law()), soil_soil(paper_soil_soil_law()) {}
 
+WheelSpec make_wheel_spec(const WheelParams& params) {
+  const WheelGeometry geometry = build_wheel(params);
+  WheelSpec spec;
+  spec.body = wheel_body(geometry, params, dem::Vec3::Zero(), 1);
+  spec.radius = params.radius;
+  spec.outer_radius = outer_radius(params);
+  spec.centre = dem::Vec3::Zero();
+  return spec;
+}
+
 std::pair<double, double> averaging_window(const WheelTestParams& p, const TerrainProfile& profile) {
   const double end = p.rest_time + p.ramp_time + p.hold_time;
   double length = std::min(p.window, p.hold_time);
@@ -94,7 +104,7 @@ dem::SceneDesc wheel_scene(const SoilBed& bed, const WheelSpec& wheel, const Whe
   }
   start = dem::Vec3(x0, 0.5 * bp.width, top + wheel.outer_radius + p.drop_gap);
   dem::BodyDesc body = wheel.body;
-  const dem::Vec3 shift = start - body.center_of_mass;
+  const dem::Vec3 shift = start - wheel.centre;  // the wheel's centre, not its centre of mass, goes to start
   for (auto& x : body.member_positions) x += shift;
   body.center_of_mass += shift;
   body.material = steel;
@@ -143,9 +153,10 @@ WheelTestResult run_wheel_test(const SoilBed& bed, const WheelSpec& wheel, const
   const double inertia_y = dem::world_inertia(sc.bodies[0], world.state().bodies[0])(1, 1);
   const double dt_step = sc.numerics.dt;
   ControllerGains gains = p.gains;
-  if (gains.force_per_speed_error <= 0) gains.force_per_speed_error = 0.25 * mass / dt_step;
-  if (gains.torque_per_spin_error <= 0) gains.torque_per_spin_error = 0.25 * inertia_y / dt_step;
-  if (gains.force_per_speed_error * dt_step / mass > 1.0 || gains.torque_per_spin_error * dt_step / inertia_y > 1.0) {
+  if (gains.force_per_speed_error <= 0) gains.force_per_speed_error = mass / dt_step;
+  if (gains.torque_per_spin_error <= 0) gains.torque_per_spin_error = inertia_y / dt_step;
+  if (gains.force_per_speed_error * dt_step / mass > 1.0 + 1e-12 ||
+      gains.torque_per_spin_error * dt_step / inertia_y > 1.0 + 1e-12) {
     std::ostringstream os;
     os << "controller gains too stiff for the time step: k_v dt / m = " << gains.force_per_speed_error * dt_step / mass
        << ", k_w dt / I = " << gains.torque_per_spin_error * dt_step / inertia_y << " (at most 1)";

@@ -12,6 +12,7 @@
 #include "dem/scene_desc.hpp"
 #include "dem/world.hpp"
 #include "terra/soil_bed.hpp"
+#include "terra/wheel.hpp"
 #include "terra/window_stats.hpp"
 
 namespace terra {
@@ -29,14 +30,20 @@ struct WheelSpec {
   dem::BodyDesc body;
   double radius = 0.125;        // r in eqs. 7-8
   double outer_radius = 0.13;   // with grousers: for placement
+  dem::Vec3 centre = dem::Vec3::Zero();  // the wheel's centre in the body's frame as given
+                                         // (the MER's centre of mass is off it, towards its closed side)
 };
 
+// A wheel from its Table 3 parameters (terra/wheel.hpp), centred at the origin.
+WheelSpec make_wheel_spec(const WheelParams& params);
+
 // P controllers (PAPER.md §5): torque = k_w (w_wanted - w), force = k_v (v_wanted - v).
-// 0 means automatic: k_v = 0.25 m / dt and k_w = 0.25 I_yy / dt, i.e. the velocity
-// error would decay by a quarter per step with no soil. That is stiff enough to hold
-// an 8 kg wheel within 0.01 slip and 2 % speed against ~5 N m and ~20 N of soil
-// fluctuation (k_v = 6.8e4 N s/m at dt = 3e-5 s), and far inside the explicit
-// stability limit k dt / m < 2. Larger gains than k dt / m = 1 are refused.
+// 0 means automatic: k_v = m / dt and k_w = I_yy / dt, the stiffest proportional
+// gain that is still well damped (the error is removed in about one step; explicit
+// integration goes unstable at k dt / m = 2). A P controller leaves a steady error
+// of (soil force) / k = dt x (soil force / m): with dt = 3e-5 s and a resistance of
+// ~3 m/s^2 per unit mass that is 1e-4 m/s, 1 % of the smooth sweep's 0.01 m/s.
+// Gains above k dt / m = 1 are refused.
 struct ControllerGains {
   double torque_per_spin_error = 0.0;  // N m per rad/s
   double force_per_speed_error = 0.0;  // N per m/s

@@ -11,10 +11,10 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-// A shallow block (about 110 spheres), quick to pour and compress.
+// A shallow block (about 140 spheres), quick to pour and compress.
 terra::BlockParams small_block() {
   terra::BlockParams p;
-  p.height = 0.035;
+  p.height = 0.045;
   return p;
 }
 
@@ -64,31 +64,30 @@ TEST_CASE("carving follows the profile at constant depth and freezes bottom and 
           "[terra][bed]") {
   const terra::BedParams bp = rough_bed();
   const terra::SoilBed bed = terra::tile_and_carve(shared_block(), bp, small_block().material, 1);
-  const double d_max = small_block().max_diameter;
+  double d_max = 0.0;  // the frozen layers are one largest grain present thick
+  for (const auto& s : shared_block().spheres) d_max = std::max(d_max, 2.0 * s.radius);
   REQUIRE(bed.figures.particles > 300);
-  // every centre between the profile and depth below it
+  // every grain wholly between the profile and depth below it
   for (const auto& s : bed.spheres) {
     const double surface = bp.profile.height(s.position.x());
-    CHECK(s.position.z() <= surface);
-    CHECK(s.position.z() >= surface - bp.depth);
+    CHECK(s.position.z() + s.radius <= surface);
+    CHECK(s.position.z() - s.radius >= surface - bp.depth);
   }
-  // the surface follows the profile within one grain: the highest centre in each
+  // the surface follows the profile within one grain: the highest grain top in each
   // 5 mm strip lies less than one diameter below the profile there
   for (double x0 = 0.0; x0 < bp.length - 1e-9; x0 += 0.005) {
-    double highest = -1.0, profile_min = 1.0;
+    double highest = -1.0;
     for (const auto& s : bed.spheres)
       if (s.position.x() >= x0 && s.position.x() < x0 + 0.005) {
-        highest = std::max(highest, s.position.z() - bp.profile.height(s.position.x()));
+        highest = std::max(highest, s.position.z() + s.radius - bp.profile.height(s.position.x()));
       }
-    for (double x = x0; x < x0 + 0.005; x += 0.0005) profile_min = std::min(profile_min, bp.profile.height(x));
     INFO("strip at x = " << x0);
     CHECK(highest > -d_max);
-    (void)profile_min;
   }
   // frozen exactly where the procedure says
   for (const auto& s : bed.spheres) {
     const double x = s.position.x(), y = s.position.y();
-    const double above_bottom = s.position.z() - (bp.profile.height(x) - bp.depth);
+    const double above_bottom = (s.position.z() - s.radius) - (bp.profile.height(x) - bp.depth);
     const bool edge = x < d_max || x > bp.length - d_max || y < d_max || y > bp.width - d_max;
     CHECK(s.frozen == (edge || above_bottom < d_max));
   }
