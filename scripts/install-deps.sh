@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
   libeigen3-dev libsqlite3-dev sqlite3 libyaml-cpp-dev libhdf5-dev
-  catch2 libcli11-dev libfmt-dev
+  catch2 libcli11-dev libfmt-dev python3
 )
 # Optional extras: LIGGGHTS for the cross-check against the paper's engine.
 if [[ "${WHEELSOIL_WITH_LIGGGHTS:-0}" == "1" ]]; then
