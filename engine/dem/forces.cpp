@@ -43,6 +43,7 @@ struct ContactView {
   const Vec3* __restrict velocity;
   const Vec3* __restrict spin;
   const double* __restrict radius;
+  const double* __restrict guard_radius;
   const int* __restrict material;
   const double* __restrict contact_inv_mass;
   const PairCoefficients* __restrict pairs;
@@ -52,7 +53,7 @@ struct ContactView {
 
   ContactView(const Scene& sc, const State& st, const PeriodicWrap& w)
       : position(st.position.data()), velocity(st.velocity.data()), spin(st.spin.data()),
-        radius(sc.radius.data()), material(sc.material.data()),
+        radius(sc.radius.data()), guard_radius(sc.guard_radius.data()), material(sc.material.data()),
         contact_inv_mass(sc.contact_inv_mass.data()), pairs(sc.pairs.data()),
         image_shift(w.image_shift.data()), material_count(sc.material_count), dt(sc.numerics.dt) {}
 };
@@ -118,7 +119,7 @@ struct Kernel {
       t_i += t_roll;
       t_j -= t_roll;
     }
-    overlap_ratio = d / std::min(ri, rj);
+    overlap_ratio = d / std::min(cv.guard_radius[i], cv.guard_radius[j]);
     return true;
   }
 

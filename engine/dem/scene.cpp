@@ -171,6 +171,7 @@ CompiledScene compile(const SceneDesc& d) {
   sc.inv_inertia.assign(n, 0.0);
   sc.contact_inv_mass.resize(n);
   sc.material.resize(n);
+  sc.guard_radius.assign(n, std::numeric_limits<double>::infinity());
   sc.body.assign(n, -1);
   sc.frozen.assign(n, 0);
   sc.source_index.resize(n);
@@ -187,6 +188,7 @@ CompiledScene compile(const SceneDesc& d) {
     const Material& mat = d.materials[s.material];
     const double mass = mat.density * 4.0 / 3.0 * kPi * s.radius * s.radius * s.radius;
     sc.radius[i] = s.radius;
+    sc.guard_radius[i] = s.radius;
     sc.material[i] = s.material;
     sc.source_index[i] = order[i];
     sc.frozen[i] = s.frozen ? 1 : 0;

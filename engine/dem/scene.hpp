@@ -48,6 +48,9 @@ struct Scene {
   std::vector<double> inv_inertia;       // 1 / (0.4 m R^2), 0 likewise
   std::vector<double> contact_inv_mass;  // 1/m for m* (member: 1/M_body, frozen: 0)
   std::vector<int> material;
+  // radius the overlap guard measures against: a body member's is infinite, since a
+  // grain pressed into a wheel's sheet of overlapping members is judged by its own size
+  std::vector<double> guard_radius;
   std::vector<int> body;                 // owning body, -1 for a sphere
   std::vector<unsigned char> frozen;
   std::vector<int> source_index;         // index in SceneDesc::spheres, or member index in its body
