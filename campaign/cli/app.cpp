@@ -1,4 +1,5 @@
 #include "cli/app.hpp"
+#include "cli/commands.hpp"
 
 #include <fmt/format.h>
 
@@ -14,7 +15,7 @@ namespace campaign {
 namespace {
 
 // One entry per subcommand file, in the order `campaign --help` lists them.
-constexpr std::array<SubcommandFactory, 0> kSubcommands{};
+constexpr std::array<SubcommandFactory, 1> kSubcommands{&add_run_one_command};
 
 }  // namespace
 

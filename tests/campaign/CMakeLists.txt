@@ -7,3 +7,4 @@ add_dependencies(test_cli_app campaign)
 target_compile_definitions(test_cli_app PRIVATE
   CAMPAIGN_EXE="$<TARGET_FILE:campaign>"
   PROJECT_VERSION_FROM_CMAKE="${PROJECT_VERSION}")
+wheelsoil_add_test(test_run_one LABEL campaign SOURCES test_run_one.cpp LIBS campaign_core)

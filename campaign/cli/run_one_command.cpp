@@ -1,0 +1,125 @@
+// campaign run-one <scene.yaml>: one single-wheel scene, its bed built once and
+// cached by the bed's key, its time series written, its window statistics printed.
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <memory>
+#include <ostream>
+
+#include "cli/app.hpp"
+#include "cli/commands.hpp"
+#include "scene/scene_file.hpp"
+#include "study/yaml_doc.hpp"
+#include "terra/bed_file.hpp"
+
+namespace campaign {
+
+namespace {
+
+struct RunOneOptions {
+  std::string scene;
+  int threads = 0;
+  std::string out_dir = "runs";
+  std::string bed_cache = ".campaign/beds";
+};
+
+terra::SoilBed bed_for(const SceneFile& s, const RunOneOptions& o, std::ostream& out, int threads) {
+  const std::string key = terra::bed_key(s.block, s.bed);
+  const std::filesystem::path path = std::filesystem::path(o.bed_cache) / (key + ".h5");
+  if (std::filesystem::exists(path)) {
+    terra::LoadedBed loaded = terra::load_bed(path.string());
+    if (loaded.key != key)
+      throw std::runtime_error(path.string() + " holds bed " + loaded.key + ", not " + key);
+    fmt::print(out, "bed {}: from the cache {}\n", key, path.string());
+    return std::move(loaded.bed);
+  }
+  fmt::print(out, "bed {}: building (PAPER.md §3: pour, compress at {} Pa, relax, tile, carve, freeze)\n",
+             key, s.block.compaction_pressure);
+  const terra::SoilBlock block = terra::build_block(
+      s.block, threads, [&out](const std::string& line) { fmt::print(out, "  block: {}\n", line); });
+  terra::SoilBed bed = terra::tile_and_carve(block, s.bed, s.block.material, threads);
+  std::filesystem::create_directories(path.parent_path());
+  terra::save_bed(path.string(), bed, terra::bed_key_text(s.block, s.bed));
+  return bed;
+}
+
+void print_stats(std::ostream& out, const terra::WheelTestResult& r) {
+  fmt::print(out, "window {:.3f} - {:.3f} s; mean with its batch-means standard error\n",
+             r.window_start, r.window_end);
+  fmt::print(out, "{:<20} {:>12} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10}\n", "quantity", "mean",
+             "std_error", "stddev", "min", "p25", "p50", "p75", "max");
+  for (const auto& [name, st] : r.stats)
+    fmt::print(out, "{:<20} {:>12.5g} {:>10.3g} {:>10.3g} {:>10.4g} {:>10.4g} {:>10.4g} {:>10.4g} {:>10.4g}\n",
+               name, st.mean, st.std_error, st.stddev, st.min, st.p25, st.p50, st.p75, st.max);
+}
+
+int run_one(const RunOneOptions& o, const CliStreams& io) {
+  SceneFile s;
+  try {
+    s = load_scene_file(o.scene);
+  } catch (const YamlError& e) {
+    fmt::print(io.err, "campaign run-one: {}\n", e.what());
+    return 2;
+  }
+  const int threads = o.threads;
+  const terra::SoilBed bed = bed_for(s, o, io.out, threads);
+  const terra::BedFigures& f = bed.figures;
+  fmt::print(io.out, "bed: {} spheres ({} frozen), bulk density {:.0f} kg/m^3, solid fraction {:.3f}, "
+             "coordination {:.2f}, built in {:.1f} s\n",
+             f.particles, f.frozen, f.bulk_density, f.solid_fraction, f.coordination, f.build_seconds);
+
+  const terra::WheelSpec wheel = terra::make_wheel_spec(s.wheel);
+  const std::filesystem::path run_dir =
+      std::filesystem::path(o.out_dir) / std::filesystem::path(o.scene).stem();
+  std::filesystem::create_directories(run_dir);
+  terra::WheelTestOutputs outputs;
+  if (s.write_series) outputs.series = run_dir / "series.h5";
+  if (s.snapshot_interval > 0) {
+    outputs.snapshot_dir = run_dir / "snapshots";
+    outputs.snapshot_interval = s.snapshot_interval;
+  }
+  double next_report = 0.0;
+  outputs.progress = [&](double t, double total) {
+    if (t < next_report) return;
+    next_report += total / 20;
+    fmt::print(io.out, "  t = {:.3f} / {:.3f} s\n", t, total);
+    io.out.flush();
+  };
+  fmt::print(io.out, "run: {} with the {} wheel ({} members), {} s at dt {} s\n",
+             terra::experiment_name(s.drive.experiment), s.wheel_type, wheel.body.member_positions.size(),
+             s.drive.rest_time + s.drive.ramp_time + s.drive.hold_time, s.drive.dt);
+  const terra::WheelTestResult r = terra::run_wheel_test(bed, wheel, s.drive, threads, outputs);
+  fmt::print(io.out, "effects: {}\n", r.effects);
+  fmt::print(io.out, "simulated {:.3f} s in {:.1f} s wall ({:.1f} s per simulated second); gains k_v {:.4g} N s/m, "
+             "k_w {:.4g} N m s\n",
+             r.simulated_time, r.wall_seconds, r.wall_seconds / std::max(r.simulated_time, 1e-12),
+             r.gains.force_per_speed_error, r.gains.torque_per_spin_error);
+  if (!r.completed) {
+    fmt::print(io.err, "campaign run-one: the run stopped: {}\n", r.status.message);
+    return 3;
+  }
+  print_stats(io.out, r);
+  for (const auto& [name, values] : r.at_times)
+    for (size_t k = 0; k < values.size(); ++k)
+      fmt::print(io.out, "{} at t = {} s: {:.5g}\n", name, s.drive.report_times[k], values[k]);
+  fmt::print(io.out, "tracking: {} ({})\n", r.tracking_ok ? "held" : "NOT HELD", r.tracking_message);
+  if (outputs.series) fmt::print(io.out, "time series: {}\n", outputs.series->string());
+  return r.tracking_ok ? 0 : 4;
+}
+
+}  // namespace
+
+Subcommand add_run_one_command(CLI::App& parent, const CliStreams& streams) {
+  CLI::App* cmd = parent.add_subcommand(
+      "run-one", "Run one single-wheel scene from a YAML file and print its window statistics");
+  auto o = std::make_shared<RunOneOptions>();
+  cmd->add_option("scene", o->scene, "scene file (YAML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-j,--threads", o->threads, "OpenMP threads (0: all cores)");
+  cmd->add_option("--out", o->out_dir, "folder for the run's time series and snapshots");
+  cmd->add_option("--bed-cache", o->bed_cache, "folder of cached soil beds (one HDF5 file per bed key)");
+  return {cmd, [o, &streams]() { return run_one(*o, streams); }};
+}
+
+}  // namespace campaign

@@ -1,0 +1,94 @@
+// campaign run-one: scene-file errors name file, line and key; a tiny scene runs
+// end to end, its bed is built once and then read from the cache.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "cli/app.hpp"
+
+using Catch::Matchers::Contains;
+
+namespace {
+
+std::string write_file(const std::string& name, const std::string& text) {
+  const std::string path = std::string(WHEELSOIL_TEST_TMP) + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+struct Run {
+  int code;
+  std::string out, err;
+};
+Run run(std::vector<std::string> args) {
+  args.insert(args.begin(), "campaign");
+  std::vector<const char*> argv;
+  for (const auto& a : args) argv.push_back(a.c_str());
+  std::ostringstream out, err;
+  const int code = campaign::run_cli(static_cast<int>(argv.size()), argv.data(), out, err);
+  return {code, out.str(), err.str()};
+}
+
+// A shrunk slip drive: coarse grains, a low-resolution wheel, fractions of a second.
+const char* kTinyScene = R"(experiment: slip_drive
+wheel: {type: mer, member_scale: 3}
+bed: {width: 0.2, length: 0.3, depth: 0.035, min_diameter: 0.008, max_diameter: 0.016, block_side: 0.05}
+drive: {forward_speed: 0.05, slip: 0.3, rest: 0.1, ramp: 0.05, hold: 0.25, window: 0.2, dt: 6.0e-5}
+)";
+
+}  // namespace
+
+TEST_CASE("a scene file with an unknown key is refused with its file, line and key",
+          "[campaign][run-one]") {
+  const std::string path = write_file("bad_key.yaml", R"(experiment: slip_drive
+wheel: {type: mer}
+bed: {width: 0.2, length: 0.3, depth: 0.035}
+drive:
+  forward_speed: 0.05
+  slipp: 0.3
+  hold: 1
+)");
+  const Run r = run({"run-one", path});
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Contains("bad_key.yaml:6:") && Contains("slipp"));
+}
+
+TEST_CASE("a scene file missing a required key or with a bad value says which", "[campaign][run-one]") {
+  const std::string missing = write_file("no_hold.yaml", R"(experiment: slip_drive
+wheel: {type: mer}
+bed: {width: 0.2, length: 0.3, depth: 0.035}
+drive: {forward_speed: 0.05, slip: 0.3}
+)");
+  const Run a = run({"run-one", missing});
+  CHECK(a.code == 2);
+  CHECK_THAT(a.err, Contains("no_hold.yaml:4:") && Contains("hold"));
+  const std::string bad = write_file("bad_wheel.yaml", R"(experiment: slip_drive
+wheel: {type: tank}
+bed: {width: 0.2, length: 0.3, depth: 0.035}
+drive: {forward_speed: 0.05, slip: 0.3, hold: 1}
+)");
+  const Run b = run({"run-one", bad});
+  CHECK(b.code == 2);
+  CHECK_THAT(b.err, Contains("bad_wheel.yaml:2:") && Contains("unknown wheel 'tank'"));
+}
+
+TEST_CASE("a tiny scene runs end to end; its bed is built once, then cached", "[campaign][run-one]") {
+  const std::string dir = std::string(WHEELSOIL_TEST_TMP) + "/run_one";
+  std::filesystem::remove_all(dir);
+  const std::string scene = write_file("tiny_slip.yaml", kTinyScene);
+  const std::vector<std::string> args = {"run-one", scene, "-j", "2", "--out", dir + "/runs",
+                                         "--bed-cache", dir + "/beds"};
+  const Run first = run(args);
+  INFO(first.out << first.err);
+  CHECK((first.code == 0 || first.code == 4));  // 4: ran, but the slip was not held
+  CHECK_THAT(first.out, Contains("building") && Contains("drawbar_pull") && Contains("torque") &&
+                            Contains("sinkage") && Contains("tracking:"));
+  CHECK(std::filesystem::exists(dir + "/runs/tiny_slip/series.h5"));
+  int beds = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir + "/beds")) beds += e.path().extension() == ".h5";
+  CHECK(beds == 1);
+  const Run second = run(args);
+  CHECK_THAT(second.out, Contains("from the cache"));
+  CHECK(second.code == first.code);
+}
