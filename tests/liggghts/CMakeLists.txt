@@ -3,7 +3,11 @@
 # label `liggghts`, which the default test presets exclude. Run it with
 #   ctest --test-dir build/release -L liggghts --output-on-failure
 # It exits 77 (skipped) when liggghts is not installed.
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
+find_package(Python3 COMPONENTS Interpreter)
+if(NOT Python3_Interpreter_FOUND)
+  message(STATUS "liggghts_crosscheck: no Python 3 interpreter, test not added")
+  return()
+endif()
 find_program(WHEELSOIL_LIGGGHTS_EXECUTABLE liggghts)
 if(NOT WHEELSOIL_LIGGGHTS_EXECUTABLE)
   set(WHEELSOIL_LIGGGHTS_EXECUTABLE liggghts)
