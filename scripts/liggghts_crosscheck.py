@@ -576,9 +576,10 @@ def main():
             recontacts[name] = (events, inferred_rebuilds(desc, ref))
             # Our engine drops the history at separation (PAPER.md §1b); LIGGGHTS keeps it
             # until its next list rebuild. The case passes when every re-contact in
-            # LIGGGHTS' own data is explained by one rule or the other to 1e-9: the
+            # LIGGGHTS' own data is explained by one rule or the other to 1e-6 (the other
+            # rule misses by 0.3 or more; the prediction itself carries ~1e-7): the
             # difference is then exactly the documented one, and nothing else differs.
-            explained = bool(events) and all(min(e_reset, e_kept) <= 1e-9 for _, e_reset, e_kept in events)
+            explained = bool(events) and all(min(e_reset, e_kept) <= 1e-6 for _, e_reset, e_kept in events)
             if not ok and explained:
                 ok, verdict = True, "documented difference (history at re-contact)"
         if not ok:
