@@ -86,8 +86,12 @@ StepStatus World::step() {
 
   // 7. guards
   StepStatus status;
-  if (state_.step % scene_.numerics.check_every == 0)
+  if (state_.step % scene_.numerics.check_every == 0) {
     status = check_step(scene_, state_, drift, contacts_);
+    if (status.failed == Check::kLeftDomain && scene_.numerics.retire_escaped &&
+        retire_escaped_spheres() > 0)
+      status = check_step(scene_, state_, drift, contacts_);  // the other checks still apply
+  }
   lap(times_.guards);
   return status;
 }
@@ -98,6 +102,27 @@ StepStatus World::run(std::int64_t steps) {
     if (!status.ok()) return status;
   }
   return {};
+}
+
+int World::retire_escaped_spheres() {
+  // frozen in place: infinitely heavy, not integrated, skipped by the guards; far from
+  // everything, so it takes part in no contact
+  int retired = 0;
+  for (int i = 0; i < scene_.sphere_count; ++i) {
+    if (scene_.frozen[i]) continue;
+    bool outside = false;
+    for (int a = 0; a < 3; ++a)
+      outside |= !scene_.effects.periodic[a] &&
+                 (state_.position[i][a] < scene_.domain.lo[a] || state_.position[i][a] > scene_.domain.hi[a]);
+    if (!outside) continue;
+    scene_.frozen[i] = 1;
+    scene_.mass[i] = scene_.inv_mass[i] = scene_.inv_inertia[i] = scene_.contact_inv_mass[i] = 0.0;
+    state_.velocity[i].setZero();
+    state_.spin[i].setZero();
+    ++retired;
+  }
+  retired_ += retired;
+  return retired;
 }
 
 void World::sync_all_members() {

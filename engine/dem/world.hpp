@@ -38,6 +38,7 @@ class World {
   const NeighborSearch& neighbors() const { return neighbors_; }
   const ContactSummary& last_contacts() const { return contacts_; }
   int threads() const { return threads_; }
+  int retired_count() const { return retired_; }  // spheres retired after leaving the domain
   const StageTimes& stage_times() const { return times_; }
 
   // Also re-applies the body forces now, so the first half kick already sees it.
@@ -53,6 +54,7 @@ class World {
  private:
   void setup();
   void apply_body_forces();
+  int retire_escaped_spheres();
 
   Scene scene_;
   State state_;
@@ -61,6 +63,7 @@ class World {
   ContactSummary contacts_;
   Controller controller_;
   int threads_ = 1;
+  int retired_ = 0;
   StageTimes times_;
 };
 

@@ -68,6 +68,25 @@ TEST_CASE("a particle leaving the domain stops the run at the step it left", "[e
   CHECK_THAT(s.message, Contains("x = ") && Contains("outside the domain"));
 }
 
+TEST_CASE("with retire_escaped, a sphere leaving the domain is frozen and the run goes on",
+          "[engine][guards]") {
+  dem::SceneDesc d = fixtures::soil_scene(fixtures::elastic_law(), 1e-5);
+  d.numerics.retire_escaped = true;
+  d.spheres.push_back({Vec3(0.099005, 0, 0), Vec3(1.0, 0, 0), Vec3::Zero(), 2e-3, 0, false});
+  d.spheres.push_back({Vec3(0, 0, 0), Vec3(0, 0.1, 0), Vec3::Zero(), 2e-3, 0, false});
+  dem::World world(d, 1);
+  const int runaway = world.state().position[0].x() > 0.05 ? 0 : 1;
+  REQUIRE(world.run(1000).ok());
+  CHECK(world.retired_count() == 1);
+  CHECK(world.scene().frozen[runaway] == 1);
+  CHECK(world.state().velocity[runaway].norm() == 0.0);
+  const double x_retired = world.state().position[runaway].x();
+  CHECK(x_retired > 0.1);
+  CHECK(x_retired < 0.1 + 2e-5);  // frozen where it crossed, not flying on
+  // the other one kept moving
+  CHECK(world.state().position[1 - runaway].y() == Approx(0.1 * 1000 * 1e-5));
+}
+
 TEST_CASE("a description that cannot be simulated is a SceneError naming the item",
           "[engine][guards]") {
   dem::SceneDesc d = fixtures::soil_scene(fixtures::elastic_law());
