@@ -91,7 +91,7 @@ int run_one(const RunOneOptions& o, const CliStreams& io) {
              terra::experiment_name(s.drive.experiment), s.wheel_type, wheel.body.member_positions.size(),
              s.drive.rest_time + s.drive.ramp_time + s.drive.hold_time, s.drive.dt);
   const terra::WheelTestResult r = terra::run_wheel_test(bed, wheel, s.drive, threads, outputs);
-  fmt::print(io.out, "effects: {}\n", r.effects);
+  fmt::print(io.out, "effects: {}; grains thrown off the bed: {}\n", r.effects, r.escaped_grains);
   fmt::print(io.out, "simulated {:.3f} s in {:.1f} s wall ({:.1f} s per simulated second); gains k_v {:.4g} N s/m, "
              "k_w {:.4g} N m s\n",
              r.simulated_time, r.wall_seconds, r.wall_seconds / std::max(r.simulated_time, 1e-12),

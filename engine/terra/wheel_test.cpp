@@ -118,6 +118,7 @@ dem::SceneDesc wheel_scene(const SoilBed& bed, const WheelSpec& wheel, const Whe
   d.gravity = dem::Vec3(0, 0, -9.81);
   d.numerics.dt = p.dt;
   d.numerics.max_rayleigh_fraction = p.max_rayleigh_fraction;
+  d.numerics.retire_escaped = true;  // a grain thrown off the bed falls out for good
   d.effects = p.effects;
   return d;
 }
@@ -227,6 +228,7 @@ WheelTestResult run_wheel_test(const SoilBed& bed, const WheelSpec& wheel, const
   }
   if (writer) writer->close();
   result.simulated_time = world.state().time;
+  result.escaped_grains = world.retired_count();
   result.wall_seconds = omp_get_wtime() - wall_start;
   result.completed = result.status.ok();
 

@@ -85,6 +85,7 @@ struct WheelTestResult {
   dem::StepStatus status;         // the failing guard, if any
   std::string effects;            // what the compiled scene simulated
   int soil_particles = 0, wheel_members = 0;
+  int escaped_grains = 0;         // thrown off the bed and retired (frozen) on the way
   double simulated_time = 0.0, wall_seconds = 0.0;
   double window_start = 0.0, window_end = 0.0;
   std::map<std::string, WindowStats> stats;  // drawbar_pull, torque, sinkage, slip, ...

@@ -5,3 +5,4 @@ wheelsoil_add_test(test_time_series LABEL terra SOURCES test_time_series.cpp LIB
 wheelsoil_add_test(test_snapshot LABEL terra SOURCES test_snapshot.cpp LIBS terra)
 wheelsoil_add_test(test_wheel LABEL terra SOURCES test_wheel.cpp LIBS terra)
 wheelsoil_add_test(test_measurements LABEL terra SOURCES test_measurements.cpp LIBS terra)
+wheelsoil_add_test(test_wheel_experiments LABEL terra SOURCES test_wheel_experiments.cpp LIBS terra)

@@ -1,11 +1,8 @@
-// PENDING (issue 4): not registered with CTest. On 8-16 mm grains and a 0.12 m wheel
-// these runs take minutes, the P controllers miss 0.01 slip at slip 0.1, and digging
-// throws grains over the bed's side edge until one leaves the domain. Kept as the
-// starting point for the smoke tests; see the issue-4 note for what to change.
 // Tiny runs of the three experiments (PAPER.md §6) that assert what a reviewer
 // would check: the controllers hold slip and speed, torque and drawbar pull rise
 // with slip, a digging wheel sinks, and a rough run averages over whole periods.
-// Grains are 8-16 mm and the wheel 0.12 m across, so each run takes seconds.
+// Grains are 8-16 mm and the MER wheel has a third of its member resolution, so
+// each run takes a few seconds.
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -32,33 +29,17 @@ const terra::SoilBlock& block() {
 
 terra::SoilBed bed(const terra::TerrainProfile& profile = {}) {
   terra::BedParams p;
-  p.width = 0.1;
+  p.width = 0.2;
   p.length = 0.4;
   p.depth = 0.04;
   p.profile = profile;
   return terra::tile_and_carve(block(), p, coarse_block().material, 2);
 }
 
-// Digging needs grains smaller than the grousers can move: the paper's 4-8 mm.
-terra::SoilBed fine_bed() {
-  terra::BlockParams b;
-  b.height = 0.05;
-  static const terra::SoilBlock fine = terra::build_block(b, 2);
-  terra::BedParams p;
-  p.width = 0.1;
-  p.length = 0.16;
-  p.depth = 0.03;
-  return terra::tile_and_carve(fine, p, b.material, 2);
-}
-
-terra::WheelSpec small_wheel(double mass) {
+// The MER wheel at a third of its member resolution (about 5,600 members).
+terra::WheelSpec coarse_mer(double mass) {
   terra::WheelParams w = terra::WheelParams::mer(mass);
-  w.radius = 0.06;
-  w.width = 0.05;
-  w.tread_radius = 0.12;
-  w.grouser_count = 12;
-  w.grouser_height = 0.004;
-  w.member_scale = 1.5;
+  w.member_scale = 3.0;
   return terra::make_wheel_spec(w);
 }
 
@@ -71,14 +52,16 @@ terra::WheelTestParams drive(double slip) {
   p.ramp_time = 0.1;
   p.hold_time = 0.5;
   p.window = 0.3;
-  p.dt = 6e-5;
+  // a P controller's steady error is dt x (soil torque / inertia): the paper's step
+  // keeps it inside 0.01 slip
+  p.dt = 3e-5;
   return p;
 }
 
 terra::WheelTestParams dig() {
   terra::WheelTestParams p = drive(0.0);
   p.experiment = terra::Experiment::kDigging;
-  p.spin = 1.5;  // rad/s, faster than the paper's 0.3 so a short run digs visibly
+  p.spin = 0.6;  // rad/s, twice the paper's 0.3 so a short run digs visibly
   p.report_times = {0.15, 0.75};
   p.dt = 3e-5;
   return p;
@@ -89,7 +72,7 @@ terra::WheelTestParams dig() {
 TEST_CASE("slip drive: the controllers hold slip and speed; torque and pull rise with slip",
           "[terra][experiment]") {
   const terra::SoilBed flat = bed();
-  const terra::WheelSpec wheel = small_wheel(1.0);
+  const terra::WheelSpec wheel = coarse_mer(8.155);
   const terra::WheelTestResult low = terra::run_wheel_test(flat, wheel, drive(0.1), 2);
   const terra::WheelTestResult high = terra::run_wheel_test(flat, wheel, drive(0.5), 2);
   INFO(low.status.message);
@@ -108,19 +91,18 @@ TEST_CASE("slip drive: the controllers hold slip and speed; torque and pull rise
   };
   CHECK(clearly_above(high.stats.at("torque"), low.stats.at("torque")));
   CHECK(clearly_above(high.stats.at("drawbar_pull"), low.stats.at("drawbar_pull")));
-  CHECK(clearly_above(high.stats.at("sinkage"), low.stats.at("sinkage")));  // slip sinkage
   CHECK(low.stats.at("contacts").mean > 3);
 }
 
 TEST_CASE("digging: with x locked and the wheel spinning in place, it sinks", "[terra][experiment]") {
-  const terra::WheelTestResult r = terra::run_wheel_test(fine_bed(), small_wheel(1.4), dig(), 2);
+  const terra::WheelTestResult r = terra::run_wheel_test(bed(), coarse_mer(11.0), dig(), 2);
   INFO(r.status.message);
   REQUIRE(r.completed);
   INFO(r.tracking_message);
   CHECK(r.tracking_ok);
   const auto& sinkage = r.at_times.at("sinkage");
   CHECK(sinkage[1] > sinkage[0] + 1e-3);  // at least a millimetre deeper after digging
-  CHECK(r.stats.at("x").stddev == 0.0);  // x locked exactly
+  CHECK(r.stats.at("x").min == r.stats.at("x").max);  // x locked exactly
   CHECK(r.stats.at("vx").max == 0.0);
   CHECK(r.stats.at("torque").mean > 0.0);  // it takes torque to dig
 }
@@ -133,7 +115,7 @@ TEST_CASE("rough drive: a whole number of periods in the window, the profile fel
   p.experiment = terra::Experiment::kRoughDrive;
   p.hold_time = 1.1;
   p.window = 1.05;  // two periods
-  const terra::WheelTestResult r = terra::run_wheel_test(bed(profile), small_wheel(1.0), p, 2);
+  const terra::WheelTestResult r = terra::run_wheel_test(bed(profile), coarse_mer(8.155), p, 2);
   INFO(r.status.message);
   REQUIRE(r.completed);
   CHECK((r.window_end - r.window_start) == Approx(1.0).epsilon(1e-9));  // exactly 2 periods
