@@ -60,6 +60,20 @@ struct ContactView {
 
 template <bool kCohesion, bool kRolling, bool kRestitution, bool kPeriodic>
 struct Kernel {
+  struct Dashpots {
+    double normal, tangential;
+  };
+  // eqs. 1 and 3: gamma = c m* sqrt(R* d) (the paper's form), or c(e) sqrt(m* k sqrt(R* d))
+  // when the damping comes from a coefficient of restitution
+  DEM_KERNEL static Dashpots dashpots(const PairCoefficients& c, double m_eff, double p, double kn_p,
+                                      double kt_p) {
+    if constexpr (kRestitution) {
+      return {c.damp_n * std::sqrt(m_eff * kn_p), c.damp_t * std::sqrt(m_eff * kt_p)};
+    } else {
+      return {c.damp_n * m_eff * p, c.damp_t * m_eff * p};
+    }
+  }
+
   // Contact between particle i and sphere j (eqs. 1-6). Returns false when apart
   // (and drops the history). f_i is the force on i; j gets -f_i.
   DEM_KERNEL static bool pair(const ContactView& cv, int i, int j, std::uint8_t image,
@@ -86,14 +100,7 @@ struct Kernel {
     const double p = std::sqrt(r_eff * d);
     const PairCoefficients& c = cv.pairs[cv.material[i] * cv.material_count + cv.material[j]];
     const double kn_p = c.kn * p, kt_p = c.kt * p;
-    double gamma_n, gamma_t;
-    if constexpr (kRestitution) {
-      gamma_n = c.damp_n * std::sqrt(m_eff * kn_p);
-      gamma_t = c.damp_t * std::sqrt(m_eff * kt_p);
-    } else {
-      gamma_n = c.damp_n * m_eff * p;
-      gamma_t = c.damp_t * m_eff * p;
-    }
+    const auto [gamma_n, gamma_t] = dashpots(c, m_eff, p, kn_p, kt_p);
     const Vec3 v_rel = cv.velocity[i] - cv.velocity[j];
     const double v_n = v_rel.dot(n);
     const double f_elastic = kn_p * d;
@@ -182,14 +189,7 @@ struct Kernel {
           const PairCoefficients& c = sc.pairs[sc.material[i] * sc.material_count + wall.material];
           const double m_eff = 1.0 / sc.contact_inv_mass[i];
           const double kn_p = c.kn * p, kt_p = c.kt * p;
-          double gamma_n, gamma_t;
-          if constexpr (kRestitution) {
-            gamma_n = c.damp_n * std::sqrt(m_eff * kn_p);
-            gamma_t = c.damp_t * std::sqrt(m_eff * kt_p);
-          } else {
-            gamma_n = c.damp_n * m_eff * p;
-            gamma_t = c.damp_t * m_eff * p;
-          }
+          const auto [gamma_n, gamma_t] = dashpots(c, m_eff, p, kn_p, kt_p);
           const Vec3 v_rel = st.velocity[i] - ws.velocity;
           const double v_n = v_rel.dot(nrm);
           const double f_elastic = kn_p * d;
