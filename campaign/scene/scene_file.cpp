@@ -50,16 +50,22 @@ SceneFile load_scene_file(const std::filesystem::path& path) {
   positive(wheel, "mass", s.wheel.mass);
 
   // the bed (PAPER.md §3, §6): Table 4-6 sizes; the profile in rad/m
-  const YamlNode bed = root.at("bed");
+  // a section left out entirely takes the paper's values too
+  const YamlDoc empty = load_yaml_string("{}", s.source);
+  const YamlNode bed = root.find("bed").value_or(empty.root());
   bed.check_keys({"width", "length", "depth", "amplitude", "wavenumber", "phase", "min_diameter",
                   "max_diameter", "seed", "block_side"});
-  s.bed.width = bed.required<double>("width");
-  s.bed.length = bed.required<double>("length");
-  s.bed.depth = bed.required<double>("depth");
+  // defaults: the paper's bed for the experiment (Tables 4-6)
+  const double paper_length = digging ? 0.6 : d.experiment == terra::Experiment::kRoughDrive ? 2.5 : 0.75;
+  s.bed.width = bed.optional<double>("width", 0.3);
+  s.bed.length = bed.optional<double>("length", paper_length);
+  s.bed.depth = bed.optional<double>("depth", 0.15);
   s.bed.profile.amplitude = bed.optional<double>("amplitude", 0.0);
   s.bed.profile.wavenumber = bed.optional<double>("wavenumber", 0.0);
   s.bed.profile.phase = bed.optional<double>("phase", 0.0);
-  for (const char* key : {"width", "length", "depth"}) positive(bed, key, bed.required<double>(key));
+  positive(bed, "width", s.bed.width);
+  positive(bed, "length", s.bed.length);
+  positive(bed, "depth", s.bed.depth);
   if (!s.bed.profile.flat() && !(s.bed.profile.wavenumber > 0))
     bed.at("wavenumber").fail("a rough profile needs a positive wavenumber (rad/m)");
   s.block.min_diameter = bed.optional<double>("min_diameter", 4e-3);
@@ -71,17 +77,23 @@ SceneFile load_scene_file(const std::filesystem::path& path) {
   s.block.height = terra::required_block_height(s.bed, s.block.max_diameter) * 1.05;
 
   // the drive (PAPER.md §5-6)
-  const YamlNode drive = root.at("drive");
+  if (!digging && !root.has("drive"))
+    root.fail("missing required section 'drive' (a " + std::string(terra::experiment_name(d.experiment)) +
+              " needs at least its 'slip')");
+  const YamlNode drive = root.find("drive").value_or(empty.root());
   drive.check_keys({"forward_speed", "slip", "spin", "rest", "ramp", "hold", "window", "min_periods",
                     "dt", "sample_interval", "slip_tolerance", "speed_tolerance", "report_times",
                     "force_gain", "torque_gain"});
-  d.forward_speed = drive.optional<double>("forward_speed", digging ? 0.0 : 0.01);
-  d.slip = drive.optional<double>("slip", 0.0);
+  // defaults: the paper's schedule for the experiment (Tables 4-6; the rough runs'
+  // 20 s at constant speed read as 0.5 s rest + 0.5 s ramp + 19 s hold)
+  const bool rough = d.experiment == terra::Experiment::kRoughDrive;
+  d.forward_speed = drive.optional<double>("forward_speed", digging ? 0.0 : rough ? 0.1 : 0.01);
+  d.slip = digging ? 0.0 : drive.required<double>("slip");
   d.spin = drive.optional<double>("spin", 0.3);
   d.rest_time = drive.optional<double>("rest", 0.5);
   d.ramp_time = drive.optional<double>("ramp", 0.5);
-  d.hold_time = drive.required<double>("hold");
-  d.window = drive.optional<double>("window", std::min(5.0, d.hold_time));
+  d.hold_time = drive.optional<double>("hold", digging ? 10.0 : rough ? 19.0 : 15.0);
+  d.window = drive.optional<double>("window", rough ? d.hold_time : std::min(5.0, d.hold_time));
   d.min_periods = static_cast<int>(drive.optional<std::int64_t>("min_periods", 2));
   d.dt = drive.optional<double>("dt", 3e-5);
   d.sample_interval = drive.optional<double>("sample_interval", 1e-3);

@@ -1,7 +1,12 @@
 #pragma once
 // A single-wheel scene described in YAML, for `campaign run-one`: which experiment,
 // which wheel, which bed, and the drive. Values are SI numbers; every key is
-// checked, and an error names the file, line, column and key.
+// checked, and an error names the file, line, column and key. A key left out takes
+// the paper's value for that experiment (PAPER.md Tables 3-6): bed 0.3 m wide and
+// 0.15 m deep, 0.75 / 0.6 / 2.5 m long (slip drive / digging / rough drive); speed
+// 0.01 / - / 0.1 m/s; spin 0.3 rad/s when digging; rest 0.5 s, ramp 0.5 s, hold
+// 15 / 10 / 19 s; dt 3e-5 s; wheel mass 8.155 kg (11 kg digging); 4-8 mm grains.
+// Only `experiment`, `wheel.type` and (except digging) `drive.slip` need saying.
 //
 //   experiment: rough_drive          # slip_drive | digging | rough_drive
 //   wheel: {type: mer, mass: 8.155, member_scale: 1}

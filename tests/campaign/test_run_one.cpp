@@ -55,14 +55,20 @@ drive:
 }
 
 TEST_CASE("a scene file missing a required key or with a bad value says which", "[campaign][run-one]") {
-  const std::string missing = write_file("no_hold.yaml", R"(experiment: slip_drive
-wheel: {type: mer}
+  const std::string missing = write_file("no_wheel.yaml", R"(experiment: slip_drive
 bed: {width: 0.2, length: 0.3, depth: 0.035}
 drive: {forward_speed: 0.05, slip: 0.3}
 )");
   const Run a = run({"run-one", missing});
   CHECK(a.code == 2);
-  CHECK_THAT(a.err, Contains("no_hold.yaml:4:") && Contains("hold"));
+  CHECK_THAT(a.err, Contains("no_wheel.yaml:1:") && Contains("wheel"));
+  const std::string negative = write_file("negative_hold.yaml", R"(experiment: slip_drive
+wheel: {type: mer}
+drive: {slip: 0.3, hold: -1}
+)");
+  const Run c = run({"run-one", negative});
+  CHECK(c.code == 2);
+  CHECK_THAT(c.err, Contains("negative_hold.yaml:3:") && Contains("hold") && Contains("positive"));
   const std::string bad = write_file("bad_wheel.yaml", R"(experiment: slip_drive
 wheel: {type: tank}
 bed: {width: 0.2, length: 0.3, depth: 0.035}
