@@ -83,7 +83,7 @@ TEST_CASE("a tiny scene runs end to end; its bed is built once, then cached", "[
   const std::string dir = std::string(WHEELSOIL_TEST_TMP) + "/run_one";
   std::filesystem::remove_all(dir);
   const std::string scene = write_file("tiny_slip.yaml", kTinyScene);
-  const std::vector<std::string> args = {"run-one", scene, "-j", "2", "--out", dir + "/runs",
+  const std::vector<std::string> args = {"run-one", scene, "-j", "1", "--out", dir + "/runs",
                                          "--bed-cache", dir + "/beds"};
   const Run first = run(args);
   INFO(first.out << first.err);

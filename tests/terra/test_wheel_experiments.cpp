@@ -2,7 +2,8 @@
 // would check: the controllers hold slip and speed, torque and drawbar pull rise
 // with slip, a digging wheel sinks, and a rough run averages over whole periods.
 // Grains are 8-16 mm and the MER wheel has a third of its member resolution, so
-// each run takes a few seconds.
+// each run takes a few seconds. One thread: ctest runs two test processes at once,
+// and OpenMP's spinning barriers crawl when threads outnumber cores.
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -23,7 +24,7 @@ terra::BlockParams coarse_block() {
 }
 
 const terra::SoilBlock& block() {
-  static const terra::SoilBlock b = terra::build_block(coarse_block(), 2);
+  static const terra::SoilBlock b = terra::build_block(coarse_block(), 1);
   return b;
 }
 
@@ -33,7 +34,20 @@ terra::SoilBed bed(const terra::TerrainProfile& profile = {}) {
   p.length = 0.4;
   p.depth = 0.04;
   p.profile = profile;
-  return terra::tile_and_carve(block(), p, coarse_block().material, 2);
+  return terra::tile_and_carve(block(), p, coarse_block().material, 1);
+}
+
+// Digging moves grains out from under the wheel: on grains much larger than its
+// 5.5 mm grousers it can as well climb them, so the digging run uses the paper's 4-8 mm.
+terra::SoilBed fine_bed() {
+  terra::BlockParams b;
+  b.height = 0.05;
+  static const terra::SoilBlock fine = terra::build_block(b, 1);
+  terra::BedParams p;
+  p.width = 0.2;
+  p.length = 0.2;
+  p.depth = 0.03;
+  return terra::tile_and_carve(fine, p, b.material, 1);
 }
 
 // The MER wheel at a third of its member resolution (about 5,600 members).
@@ -73,8 +87,8 @@ TEST_CASE("slip drive: the controllers hold slip and speed; torque and pull rise
           "[terra][experiment]") {
   const terra::SoilBed flat = bed();
   const terra::WheelSpec wheel = coarse_mer(8.155);
-  const terra::WheelTestResult low = terra::run_wheel_test(flat, wheel, drive(0.1), 2);
-  const terra::WheelTestResult high = terra::run_wheel_test(flat, wheel, drive(0.5), 2);
+  const terra::WheelTestResult low = terra::run_wheel_test(flat, wheel, drive(0.1), 1);
+  const terra::WheelTestResult high = terra::run_wheel_test(flat, wheel, drive(0.5), 1);
   INFO(low.status.message);
   REQUIRE(low.completed);
   INFO(high.status.message);
@@ -95,7 +109,7 @@ TEST_CASE("slip drive: the controllers hold slip and speed; torque and pull rise
 }
 
 TEST_CASE("digging: with x locked and the wheel spinning in place, it sinks", "[terra][experiment]") {
-  const terra::WheelTestResult r = terra::run_wheel_test(bed(), coarse_mer(11.0), dig(), 2);
+  const terra::WheelTestResult r = terra::run_wheel_test(fine_bed(), coarse_mer(11.0), dig(), 1);
   INFO(r.status.message);
   REQUIRE(r.completed);
   INFO(r.tracking_message);
@@ -115,7 +129,7 @@ TEST_CASE("rough drive: a whole number of periods in the window, the profile fel
   p.experiment = terra::Experiment::kRoughDrive;
   p.hold_time = 1.1;
   p.window = 1.05;  // two periods
-  const terra::WheelTestResult r = terra::run_wheel_test(bed(profile), coarse_mer(8.155), p, 2);
+  const terra::WheelTestResult r = terra::run_wheel_test(bed(profile), coarse_mer(8.155), p, 1);
   INFO(r.status.message);
   REQUIRE(r.completed);
   CHECK((r.window_end - r.window_start) == Approx(1.0).epsilon(1e-9));  // exactly 2 periods
