@@ -6,13 +6,20 @@
 
 namespace terra {
 
-dem::SceneDesc lattice_pour(const LatticePourParams& p) {
+dem::SceneDesc periodic_soil_box(const dem::Material& material, const dem::ContactLaw& law, double dt,
+                                 double floor_z) {
   dem::SceneDesc d;
-  d.add_material(p.material);
-  d.set_pair_law(0, 0, p.law);
+  d.add_material(material);
+  d.set_pair_law(0, 0, law);
   d.periodic = {true, true, false};
-  d.numerics.dt = p.dt;
+  d.numerics.dt = dt;
   d.gravity = dem::Vec3(0, 0, -9.81);
+  d.walls.push_back({"floor", dem::Vec3(0, 0, floor_z), dem::Vec3::UnitZ(), 0, dem::Vec3::Zero(), std::nullopt});
+  return d;
+}
+
+dem::SceneDesc lattice_pour(const LatticePourParams& p) {
+  dem::SceneDesc d = periodic_soil_box(p.material, p.law, p.dt, p.floor_z);
   // sites at least one largest diameter apart (plus jitter room): no overlap at start
   const double min_pitch = p.max_diameter * (1.0 + 2.0 * p.jitter);
   const int nx = std::max(1, static_cast<int>(std::floor(p.side_x / min_pitch)));
@@ -21,8 +28,6 @@ dem::SceneDesc lattice_pour(const LatticePourParams& p) {
   const int layers = (p.particles + nx * ny - 1) / (nx * ny);
   d.domain = {dem::Vec3(0, 0, p.floor_z - p.max_diameter),
               dem::Vec3(p.side_x, p.side_y, p.floor_z + (layers + 2) * pz + 0.1)};
-  d.walls.push_back({"floor", dem::Vec3(0, 0, p.floor_z), dem::Vec3::UnitZ(), 0, dem::Vec3::Zero(),
-                     std::nullopt});
   std::mt19937_64 rng(p.seed);
   std::uniform_real_distribution<double> diameter(p.min_diameter, p.max_diameter), unit(-1.0, 1.0);
   for (int k = 0; k < p.particles; ++k) {

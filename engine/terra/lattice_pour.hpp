@@ -21,6 +21,11 @@ struct LatticePourParams {
   dem::ContactLaw law = paper_soil_soil_law();  // also between the spheres and the floor
 };
 
+// An empty block scene: one soil material (grains and floor), periodic x and y,
+// Earth gravity, a plane floor at floor_z. The pour and each bed stage start here.
+dem::SceneDesc periodic_soil_box(const dem::Material& material, const dem::ContactLaw& law, double dt,
+                                 double floor_z = 0.0);
+
 // A scene with the given soil material (one material: soil and floor), a plane floor,
 // gravity and periodic x, y.
 dem::SceneDesc lattice_pour(const LatticePourParams& p);

@@ -40,16 +40,10 @@ std::vector<dem::SphereDesc> spheres_of(const dem::World& world) {
 
 // The block scene for one stage: same material, floor, periodic x, y; a lid if asked.
 dem::SceneDesc stage_scene(const BlockParams& p, std::vector<dem::SphereDesc> spheres, double lid_z) {
-  dem::SceneDesc d;
-  d.add_material(p.material);
-  d.set_pair_law(0, 0, p.law);
-  d.periodic = {true, true, false};
-  d.numerics.dt = p.dt;
-  d.gravity = dem::Vec3(0, 0, -9.81);
+  dem::SceneDesc d = periodic_soil_box(p.material, p.law, p.dt);
   double top = 0.0;
   for (const auto& s : spheres) top = std::max(top, s.position.z() + s.radius);
   d.domain = {dem::Vec3(0, 0, -p.max_diameter), dem::Vec3(p.side, p.side, top + 0.5)};
-  d.walls.push_back({"floor", dem::Vec3::Zero(), dem::Vec3::UnitZ(), 0, dem::Vec3::Zero(), std::nullopt});
   if (lid_z > 0) {
     dem::PlaneWallDesc lid;
     lid.name = "lid";
