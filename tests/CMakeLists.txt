@@ -13,7 +13,8 @@ function(wheelsoil_add_test name)
   target_compile_definitions(${name} PRIVATE
     WHEELSOIL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     WHEELSOIL_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
-  catch_discover_tests(${name} PROPERTIES LABELS ${T_LABEL})
+  # -w NoTests: a name CTest mangles (a ";" splits it) then fails instead of passing empty
+  catch_discover_tests(${name} EXTRA_ARGS -w NoTests PROPERTIES LABELS ${T_LABEL})
 endfunction()
 
 add_subdirectory(engine)

@@ -79,7 +79,7 @@ drive: {forward_speed: 0.05, slip: 0.3, hold: 1}
   CHECK_THAT(b.err, Contains("bad_wheel.yaml:2:") && Contains("unknown wheel 'tank'"));
 }
 
-TEST_CASE("a tiny scene runs end to end; its bed is built once, then cached", "[campaign][run-one]") {
+TEST_CASE("a tiny scene runs end to end, its bed built once and then cached", "[campaign][run-one]") {
   const std::string dir = std::string(WHEELSOIL_TEST_TMP) + "/run_one";
   std::filesystem::remove_all(dir);
   const std::string scene = write_file("tiny_slip.yaml", kTinyScene);

@@ -83,7 +83,7 @@ terra::WheelTestParams dig() {
 
 }  // namespace
 
-TEST_CASE("slip drive: the controllers hold slip and speed; torque and pull rise with slip",
+TEST_CASE("slip drive: the controllers hold slip and speed, and torque and pull rise with slip",
           "[terra][experiment]") {
   const terra::SoilBed flat = bed();
   const terra::WheelSpec wheel = coarse_mer(8.155);
