@@ -19,7 +19,7 @@ add_library(terra STATIC
   terra/window_stats.cpp terra/time_series.cpp terra/snapshot.cpp
   terra/settle.cpp
   terra/soil_bed.cpp
-  terra/bed_file.cpp
+  terra/bed_file.cpp terra/checkpoint_file.cpp
   terra/wheel_test.cpp
 )
 target_include_directories(terra PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

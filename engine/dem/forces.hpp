@@ -4,6 +4,7 @@
 // once per call from the compiled Effects, so a disabled effect costs nothing.
 #include <vector>
 
+#include "dem/contact_summary.hpp"
 #include "dem/neighbors.hpp"
 #include "dem/scene.hpp"
 
@@ -13,14 +14,6 @@ namespace dem {
 struct ForceWorkspace {
   std::vector<std::vector<Vec3>> thread_force, thread_torque;  // threads 1..T-1
   std::vector<Vec3> wall_shear;  // [wall * sphere_count + i]
-};
-
-// What the force evaluation saw; the guards read the worst overlap.
-struct ContactSummary {
-  int contacts = 0;                 // touching pairs (spheres, members, walls)
-  std::vector<int> body_contacts;   // member-sphere contacts per body
-  double worst_overlap_ratio = 0.0; // overlap / smaller radius
-  int worst_i = -1, worst_j = -1;   // j = -1 - wall for a wall contact
 };
 
 // Clears forces, adds gravity, evaluates every contact. advance_history is false

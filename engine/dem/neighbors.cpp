@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "dem/bodies.hpp"
 
@@ -79,6 +80,60 @@ void drop_empty_rows(PairList& list) {
   }
   kept.shear.assign(kept.partner.size(), Vec3::Zero());
   list = std::move(kept);
+}
+
+// A list as one entry per pair, in list order (a checkpoint's form).
+CheckpointPairs flatten(const PairList& list) {
+  CheckpointPairs out;
+  out.particle.reserve(list.partner.size());
+  for (int r = 0; r < list.rows(); ++r)
+    out.particle.insert(out.particle.end(), list.offsets[r + 1] - list.offsets[r], list.row_particle[r]);
+  out.partner = list.partner;
+  out.image = list.image;
+  out.shear = list.shear;
+  return out;
+}
+
+// A list from its pairs. Rows cover the particles [first, end): every one of them
+// (every_row: the sphere list) or only those with pairs (the member list). Throws
+// SceneError when the pairs are not in list order or name particles the scene lacks.
+PairList unflatten(const CheckpointPairs& pairs, int first, int end, bool every_row,
+                   int sphere_count, const char* what) {
+  const auto fail = [what](const std::string& why) {
+    throw SceneError(std::string("checkpoint ") + what + " pairs do not fit the scene: " + why);
+  };
+  const size_t count = pairs.partner.size();
+  if (pairs.particle.size() != count || pairs.image.size() != count || pairs.shear.size() != count)
+    fail("particle, partner, image and shear have " + std::to_string(pairs.particle.size()) + ", " +
+         std::to_string(count) + ", " + std::to_string(pairs.image.size()) + " and " +
+         std::to_string(pairs.shear.size()) + " entries");
+  PairList list;
+  list.offsets.push_back(0);
+  if (every_row)
+    for (int p = first; p < end; ++p) list.row_particle.push_back(p);
+  int row = -1;  // index in row_particle of pair k's row
+  for (size_t k = 0; k < count; ++k) {
+    const int i = pairs.particle[k], j = pairs.partner[k];
+    const std::string at = "pair " + std::to_string(k) + " (" + std::to_string(i) + ", " + std::to_string(j) + ")";
+    if (i < first || i >= end) fail(at + ": particle outside [" + std::to_string(first) + ", " + std::to_string(end) + ")");
+    if (j < 0 || j >= sphere_count) fail(at + ": partner is not one of the " + std::to_string(sphere_count) + " spheres");
+    if (pairs.image[k] >= 27) fail(at + ": image code " + std::to_string(pairs.image[k]));
+    const bool same_row = k > 0 && pairs.particle[k - 1] == i;
+    if (k > 0 && (i < pairs.particle[k - 1] || (same_row && j <= pairs.partner[k - 1])))
+      fail(at + ": not in list order");
+    if (same_row) continue;
+    // close the rows up to pair k's
+    const int target = every_row ? i - first : row + 1;
+    while (static_cast<int>(list.offsets.size()) <= target) list.offsets.push_back(static_cast<int>(k));
+    if (!every_row) list.row_particle.push_back(i);
+    row = target;
+  }
+  const int rows = every_row ? end - first : row + 1;
+  while (static_cast<int>(list.offsets.size()) <= rows) list.offsets.push_back(static_cast<int>(count));
+  list.partner = pairs.partner;
+  list.image = pairs.image;
+  list.shear = pairs.shear;
+  return list;
 }
 
 }  // namespace
@@ -251,11 +306,7 @@ void NeighborSearch::build(const Scene& scene, State& state, int threads) {
   carry_history(member_pairs, member_list);
   assign_images(member_list, state, wrap);
   member_pairs = std::move(member_list);
-  for (auto& active : active_members) active.clear();
-  for (int r = 0; r < member_pairs.rows(); ++r) {
-    const int m = member_pairs.row_particle[r];
-    active_members[scene.body[m]].push_back(m);
-  }
+  collect_active_members(scene);
 
   // references for the next rebuild check
   reference_position.assign(state.position.begin(), state.position.begin() + n);
@@ -277,6 +328,47 @@ bool NeighborSearch::needs_rebuild(const Scene& scene, const State& state,
     if (shift > half_skin) return true;
   }
   return false;
+}
+
+void NeighborSearch::collect_active_members(const Scene& scene) {
+  for (auto& active : active_members) active.clear();
+  for (int r = 0; r < member_pairs.rows(); ++r) {
+    const int m = member_pairs.row_particle[r];
+    active_members[scene.body[m]].push_back(m);
+  }
+}
+
+void NeighborSearch::save(Checkpoint& c) const {
+  c.sphere_pairs = flatten(sphere_pairs);
+  c.member_pairs = flatten(member_pairs);
+  c.reference_position = reference_position;
+  c.body_reference_position.clear();
+  c.body_reference_orientation.clear();
+  for (const Pose& pose : body_reference_) {
+    c.body_reference_position.push_back(pose.position);
+    c.body_reference_orientation.push_back(pose.orientation);
+  }
+  c.list_builds = builds;
+}
+
+void NeighborSearch::restore(const Scene& scene, const Checkpoint& c) {
+  const int n = scene.sphere_count;
+  if (static_cast<int>(c.reference_position.size()) != n ||
+      c.body_reference_position.size() != scene.bodies.size() ||
+      c.body_reference_orientation.size() != scene.bodies.size())
+    throw SceneError("checkpoint list references do not fit the scene: " +
+                     std::to_string(c.reference_position.size()) + " sphere positions and " +
+                     std::to_string(c.body_reference_position.size()) + " body poses for " +
+                     std::to_string(n) + " spheres and " + std::to_string(scene.bodies.size()) + " bodies");
+  PairList spheres = unflatten(c.sphere_pairs, 0, n, true, n, "sphere-sphere");
+  PairList members = unflatten(c.member_pairs, n, scene.particle_count(), false, n, "member-sphere");
+  sphere_pairs = std::move(spheres);
+  member_pairs = std::move(members);
+  collect_active_members(scene);
+  reference_position = c.reference_position;
+  for (size_t b = 0; b < scene.bodies.size(); ++b)
+    body_reference_[b] = {c.body_reference_position[b], c.body_reference_orientation[b]};
+  builds = c.list_builds;
 }
 
 }  // namespace dem

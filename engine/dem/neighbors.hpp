@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "dem/checkpoint.hpp"
 #include "dem/scene.hpp"
 
 namespace dem {
@@ -83,6 +84,11 @@ class NeighborSearch {
   // largest squared displacement since the last build) or a body may have.
   bool needs_rebuild(const Scene& scene, const State& state, double max_sphere_shift_sq) const;
 
+  // The lists (pairs, images, history) and the references of the last build, into a
+  // checkpoint and back; restore throws SceneError on lists that do not fit the scene.
+  void save(Checkpoint& c) const;
+  void restore(const Scene& scene, const Checkpoint& c);
+
   PairList sphere_pairs;
   PairList member_pairs;
   std::vector<Vec3> reference_position;  // spheres, at the last build
@@ -112,6 +118,7 @@ class NeighborSearch {
   std::vector<Binned> binned_;
   double cutoff_cell_ = 0.0;
 
+  void collect_active_members(const Scene& scene);  // from the member rows
   void bin_spheres(const Scene& scene, const State& state);
   std::array<int, 3> cell_coords(const Vec3& p) const;
   template <class Visit>

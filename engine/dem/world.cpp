@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <cstring>
+#include <string>
 
 #include "dem/bodies.hpp"
 #include "dem/integrate.hpp"
@@ -115,14 +116,73 @@ int World::retire_escaped_spheres() {
       outside |= !scene_.effects.periodic[a] &&
                  (state_.position[i][a] < scene_.domain.lo[a] || state_.position[i][a] > scene_.domain.hi[a]);
     if (!outside) continue;
-    scene_.frozen[i] = 1;
-    scene_.mass[i] = scene_.inv_mass[i] = scene_.inv_inertia[i] = scene_.contact_inv_mass[i] = 0.0;
-    state_.velocity[i].setZero();
-    state_.spin[i].setZero();
+    retire(i);
     ++retired;
   }
-  retired_ += retired;
   return retired;
+}
+
+void World::retire(int i) {
+  retired_.push_back({i, scene_.mass[i], scene_.inv_mass[i], scene_.inv_inertia[i], scene_.contact_inv_mass[i]});
+  scene_.frozen[i] = 1;
+  scene_.mass[i] = scene_.inv_mass[i] = scene_.inv_inertia[i] = scene_.contact_inv_mass[i] = 0.0;
+  state_.velocity[i].setZero();
+  state_.spin[i].setZero();
+}
+
+Checkpoint World::save_checkpoint() const {
+  Checkpoint c;
+  c.sphere_count = scene_.sphere_count;
+  c.state = state_;
+  neighbors_.save(c);
+  c.wall_shear = work_.wall_shear;
+  for (const Retired& r : retired_) c.retired.push_back(r.sphere);
+  c.contacts = contacts_;
+  return c;
+}
+
+void World::load_checkpoint(const Checkpoint& c) {
+  const State& st = c.state;
+  const size_t particles = static_cast<size_t>(scene_.particle_count());
+  const size_t n = static_cast<size_t>(scene_.sphere_count);
+  const auto count = [](size_t k) { return std::to_string(k); };
+  if (static_cast<size_t>(c.sphere_count) != n || st.position.size() != particles ||
+      st.velocity.size() != particles || st.spin.size() != particles || st.force.size() != particles ||
+      st.torque.size() != particles || st.bodies.size() != scene_.bodies.size() ||
+      st.walls.size() != scene_.walls.size())
+    throw SceneError("checkpoint of another scene: " + count(static_cast<size_t>(c.sphere_count)) +
+                     " spheres, " + count(st.position.size()) + " particles, " + count(st.bodies.size()) +
+                     " bodies and " + count(st.walls.size()) + " walls, the scene has " + count(n) + ", " +
+                     count(particles) + ", " + count(scene_.bodies.size()) + " and " +
+                     count(scene_.walls.size()));
+  const size_t wall_shear = scene_.walls.size() * n;
+  if (c.wall_shear.size() != wall_shear || c.contacts.body_contacts.size() != scene_.bodies.size())
+    throw SceneError("checkpoint does not fit the scene: " + count(c.wall_shear.size()) +
+                     " wall histories and " + count(c.contacts.body_contacts.size()) + " body contact counts for " +
+                     count(wall_shear) + " and " + count(scene_.bodies.size()));
+  // the retired set: revive this World's (latest first), then retire the checkpoint's
+  std::vector<unsigned char> revived_frozen(scene_.frozen);
+  for (auto r = retired_.rbegin(); r != retired_.rend(); ++r) revived_frozen[r->sphere] = 0;
+  for (size_t k = 0; k < c.retired.size(); ++k) {
+    const int i = c.retired[k];
+    if (i < 0 || static_cast<size_t>(i) >= n || revived_frozen[i])
+      throw SceneError("checkpoint retires sphere " + std::to_string(i) +
+                       ", which is not a free sphere of the scene (or is retired twice)");
+    revived_frozen[i] = 1;
+  }
+  neighbors_.restore(scene_, c);  // validates the lists before anything changes
+  for (auto r = retired_.rbegin(); r != retired_.rend(); ++r) {
+    scene_.frozen[r->sphere] = 0;
+    scene_.mass[r->sphere] = r->mass;
+    scene_.inv_mass[r->sphere] = r->inv_mass;
+    scene_.inv_inertia[r->sphere] = r->inv_inertia;
+    scene_.contact_inv_mass[r->sphere] = r->contact_inv_mass;
+  }
+  retired_.clear();
+  for (const int i : c.retired) retire(i);
+  state_ = st;  // after retire(), which zeroes velocities the checkpoint already has
+  work_.wall_shear = c.wall_shear;
+  contacts_ = c.contacts;
 }
 
 void World::sync_all_members() {

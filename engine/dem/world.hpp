@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 
+#include "dem/checkpoint.hpp"
 #include "dem/forces.hpp"
 #include "dem/guards.hpp"
 #include "dem/neighbors.hpp"
@@ -38,7 +39,7 @@ class World {
   const NeighborSearch& neighbors() const { return neighbors_; }
   const ContactSummary& last_contacts() const { return contacts_; }
   int threads() const { return threads_; }
-  int retired_count() const { return retired_; }  // spheres retired after leaving the domain
+  int retired_count() const { return static_cast<int>(retired_.size()); }  // spheres retired after leaving the domain
   const StageTimes& stage_times() const { return times_; }
 
   // Also re-applies the body forces now, so the first half kick already sees it.
@@ -51,10 +52,20 @@ class World {
   // FNV-1a hash of the whole state, contact history included (determinism tests).
   std::uint64_t state_hash() const;
 
+  // Everything stepping changes (dem/checkpoint.hpp). A World of the same scene
+  // description and thread count that loads it steps on bit for bit as this one
+  // would. Loading replaces the state, the lists and the retired set (spheres this
+  // World retired and the checkpoint did not come back to life); it neither calls
+  // the controller nor recomputes forces. Throws SceneError when the checkpoint is
+  // of another scene (particle, sphere, body or wall counts, lists out of range).
+  Checkpoint save_checkpoint() const;
+  void load_checkpoint(const Checkpoint& checkpoint);
+
  private:
   void setup();
   void apply_body_forces();
   int retire_escaped_spheres();
+  void retire(int sphere);  // frozen where it is, massless, out of every contact
 
   Scene scene_;
   State state_;
@@ -63,7 +74,12 @@ class World {
   ContactSummary contacts_;
   Controller controller_;
   int threads_ = 1;
-  int retired_ = 0;
+  // retired spheres, in order, with the masses they had (a load may revive them)
+  struct Retired {
+    int sphere;
+    double mass, inv_mass, inv_inertia, contact_inv_mass;
+  };
+  std::vector<Retired> retired_;
   StageTimes times_;
 };
 

@@ -195,15 +195,49 @@ SnapshotSeries::SnapshotSeries(std::filesystem::path directory, std::string stem
   std::filesystem::create_directories(directory_);
 }
 
+std::string SnapshotSeries::file_name(std::size_t number) const {
+  char digits[24];
+  std::snprintf(digits, sizeof digits, "%06zu", number);
+  return stem_ + "_" + digits + ".h5";
+}
+
 std::filesystem::path SnapshotSeries::append(const dem::Scene& scene, const dem::State& state,
                                              double time) {
-  char number[16];
-  std::snprintf(number, sizeof number, "%06zu", entries_.size());
-  const std::string name = stem_ + "_" + number + ".h5";
+  const std::string name = file_name(entries_.size());
   const std::filesystem::path path = directory_ / name;
   const std::size_t n = write_snapshot_h5(path, scene, state, time, options_);
   entries_.push_back({name, time, n});
+  write_index();
+  return path;
+}
 
+void SnapshotSeries::resume(const std::vector<double>& times) {
+  std::vector<Entry> entries;
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    const std::string name = file_name(k);
+    const std::filesystem::path path = directory_ / name;
+    if (!std::filesystem::exists(path))
+      throw std::runtime_error("cannot resume the snapshot series in " + directory_.string() + ": " +
+                               name + " is missing");
+    const dem::io::Hdf5File file = dem::io::Hdf5File::open_read(path);
+    const double time = file.read_attribute<double>("/", "time");
+    if (time != times[k])
+      throw std::runtime_error("cannot resume the snapshot series in " + directory_.string() + ": " +
+                               name + " is of time " + format_double(time) + ", not " +
+                               format_double(times[k]));
+    entries.push_back({name, time, static_cast<std::size_t>(file.read_attribute<std::int64_t>("/", "particles"))});
+  }
+  entries_ = std::move(entries);
+  write_index();
+}
+
+std::vector<double> SnapshotSeries::times() const {
+  std::vector<double> out;
+  for (const Entry& e : entries_) out.push_back(e.time);
+  return out;
+}
+
+void SnapshotSeries::write_index() const {
   std::string grids =
       "    <Grid Name=\"" + xml_escaped(stem_) +
       "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
@@ -213,7 +247,6 @@ std::filesystem::path SnapshotSeries::append(const dem::Scene& scene, const dem:
   }
   grids += "    </Grid>\n";
   write_text_atomically(index_path_, xdmf_document(grids));
-  return path;
 }
 
 }  // namespace terra

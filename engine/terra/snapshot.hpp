@@ -53,10 +53,19 @@ class SnapshotSeries {
   // Writes the next snapshot and rewrites the index; returns the snapshot's path.
   std::filesystem::path append(const dem::Scene& scene, const dem::State& state, double time);
 
+  // Continues a series an earlier process wrote (a run resumed from a checkpoint):
+  // takes its first times.size() snapshots, which must exist with these times, as
+  // written and rewrites the index; later files are overwritten as the series goes on.
+  // Throws std::runtime_error (or dem::io::Hdf5Error) for a missing or other snapshot.
+  void resume(const std::vector<double>& times);
+
   [[nodiscard]] const std::filesystem::path& index_path() const { return index_path_; }
   [[nodiscard]] std::size_t size() const { return entries_.size(); }
+  [[nodiscard]] std::vector<double> times() const;  // of the snapshots written, in order
 
  private:
+  std::string file_name(std::size_t number) const;  // <stem>_<number>.h5
+  void write_index() const;
   struct Entry {
     std::string h5_name;  // relative to the directory
     double time;

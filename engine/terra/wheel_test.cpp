@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 #include <stdexcept>
 
 #include "dem/bodies.hpp"
+#include "terra/checkpoint_file.hpp"
 #include "terra/measurements.hpp"
 #include "terra/paper_material.hpp"
 #include "terra/snapshot.hpp"
@@ -178,21 +180,86 @@ WheelTestResult run_wheel_test(const SoilBed& bed, const WheelSpec& wheel, const
     b.external_torque = dem::Vec3(0, control.torque, 0);
   });
 
-  std::optional<TimeSeriesWriter> writer;
-  if (out.series) writer.emplace(*out.series, columns());
-  std::optional<SnapshotSeries> snapshots;
-  if (out.snapshot_dir) snapshots.emplace(*out.snapshot_dir);
   std::vector<std::vector<double>> series(columns().size());
-
   const double total = p.rest_time + p.ramp_time + p.hold_time;
   const double dt = sc.numerics.dt;
   const auto steps = static_cast<std::int64_t>(std::llround(total / dt));
   const auto per_sample = std::max<std::int64_t>(1, std::llround(p.sample_interval / dt));
   const auto per_snapshot = std::max<std::int64_t>(1, std::llround(out.snapshot_interval / dt));
   double sum_force = 0, sum_torque = 0, sum_v = 0, sum_w = 0;
+  double wall_before = 0.0;  // wall seconds of the processes before a resume
+  std::vector<double> snapshot_times;  // of a resumed run's earlier snapshots
+
+  // a checkpoint holds the world and, as extras, this loop's own state; the run's
+  // shape guards against a fingerprint reused for other parameters
+  const std::vector<double> shape = {static_cast<double>(steps), static_cast<double>(per_sample),
+                                     static_cast<double>(per_snapshot), static_cast<double>(series.size())};
+  if (out.checkpoint && std::filesystem::exists(*out.checkpoint)) {
+    LoadedCheckpoint loaded = read_checkpoint(*out.checkpoint, out.checkpoint_fingerprint);
+    CheckpointExtras& x = loaded.extras;
+    const auto fetch = [&](const std::string& name, std::optional<size_t> size) -> std::vector<double>& {
+      const auto it = x.find(name);
+      if (it == x.end() || (size && it->second.size() != *size))
+        throw CheckpointError(out.checkpoint->string() + ": not a wheel test checkpoint (its '" + name +
+                              "' is missing or of another size)");
+      return it->second;
+    };
+    if (fetch("run_shape", shape.size()) != shape)
+      throw CheckpointError(out.checkpoint->string() + ": checkpoint of a run with other steps, sampling, "
+                            "snapshots or columns, under the same fingerprint '" + out.checkpoint_fingerprint + "'");
+    world.load_checkpoint(loaded.world);
+    const std::int64_t step = world.state().step;
+    for (size_t c = 0; c < series.size(); ++c)
+      series[c] = std::move(fetch("series_" + columns()[c].name, static_cast<size_t>(step / per_sample)));
+    const std::vector<double>& sums = fetch("accumulators", 4);
+    sum_force = sums[0];
+    sum_torque = sums[1];
+    sum_v = sums[2];
+    sum_w = sums[3];
+    const std::vector<double>& last_control = fetch("control", 2);
+    control.force = last_control[0];
+    control.torque = last_control[1];
+    snapshot_times = fetch("snapshot_times", std::nullopt);
+    wall_before = fetch("wall_seconds", 1)[0];
+    result.resumed_from_step = step;
+  }
+
+  std::optional<TimeSeriesWriter> writer;
+  if (out.series) {
+    writer.emplace(*out.series, columns());
+    std::vector<double> row(series.size());
+    for (size_t k = 0; k < series[0].size(); ++k) {  // the samples before a resume
+      for (size_t c = 0; c < series.size(); ++c) row[c] = series[c][k];
+      writer->append(row);
+    }
+  }
+  std::optional<SnapshotSeries> snapshots;
+  if (out.snapshot_dir) {
+    snapshots.emplace(*out.snapshot_dir);
+    snapshots->resume(snapshot_times);
+  }
+
+  auto extras = [&](double wall) {
+    CheckpointExtras x;
+    for (size_t c = 0; c < series.size(); ++c) x["series_" + columns()[c].name] = series[c];
+    x["accumulators"] = {sum_force, sum_torque, sum_v, sum_w};
+    x["control"] = {control.force, control.torque};
+    x["snapshot_times"] = snapshots ? snapshots->times() : std::vector<double>{};
+    x["wall_seconds"] = {wall};
+    x["run_shape"] = shape;
+    return x;
+  };
   const double wall_start = omp_get_wtime();
+  double last_checkpoint = wall_start;
+  auto save_checkpoint = [&] {
+    const double now = omp_get_wtime();
+    write_checkpoint(*out.checkpoint, world.save_checkpoint(), out.checkpoint_fingerprint,
+                     extras(wall_before + now - wall_start));
+    last_checkpoint = now;
+    ++result.checkpoints_written;
+  };
   result.status = {};
-  for (std::int64_t s = 1; s <= steps; ++s) {
+  for (std::int64_t s = world.state().step + 1; s <= steps; ++s) {
     result.status = world.step();
     if (!result.status.ok()) break;
     const dem::BodyState& b = world.state().bodies[0];
@@ -200,10 +267,11 @@ WheelTestResult run_wheel_test(const SoilBed& bed, const WheelSpec& wheel, const
     sum_torque += control.torque;
     sum_v += b.velocity.x();
     sum_w += b.spin.y();
+    bool stop = false, checkpoint_due = false;
     if (s % per_sample == 0) {
       const double n = static_cast<double>(per_sample);
       const double t = world.state().time, v = sum_v / n, w = sum_w / n;
-      const double wall = omp_get_wtime() - wall_start;
+      const double wall = wall_before + omp_get_wtime() - wall_start;
       const double row[] = {t,
                             drawbar_pull(sum_force / n),
                             sum_torque / n,
@@ -220,17 +288,29 @@ WheelTestResult run_wheel_test(const SoilBed& bed, const WheelSpec& wheel, const
       if (writer) writer->append(std::span<const double>(row, series.size()));
       sum_force = sum_torque = sum_v = sum_w = 0;
       if (out.progress) out.progress(t, total);
+      if (s < steps) {
+        stop = out.stop_requested && out.stop_requested();
+        checkpoint_due = omp_get_wtime() - last_checkpoint >= out.checkpoint_interval_wall;
+      }
     }
     if (snapshots && s % per_snapshot == 0) {
       world.sync_all_members();
       snapshots->append(sc, world.state(), world.state().time);
+    }
+    checkpoint_due |= out.checkpoint_every_steps > 0 && s % out.checkpoint_every_steps == 0 && s < steps;
+    if (out.checkpoint && (checkpoint_due || stop)) save_checkpoint();
+    if (stop) {
+      result.interrupted = true;
+      break;
     }
   }
   if (writer) writer->close();
   result.simulated_time = world.state().time;
   result.escaped_grains = world.retired_count();
   result.wall_seconds = omp_get_wtime() - wall_start;
-  result.completed = result.status.ok();
+  result.completed = result.status.ok() && !result.interrupted;
+  if (result.interrupted) return result;  // statistics of a part of the run would mislead
+  if (result.completed && out.checkpoint) std::filesystem::remove(*out.checkpoint);
 
   // window statistics of every quantity
   const std::vector<double>& time = series[0];

@@ -3,6 +3,7 @@
 // held at a forward speed and a slip (or a spin, when digging) by proportional
 // controllers, and the paper's measurements with their window statistics.
 #include <filesystem>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <optional>
@@ -78,14 +79,33 @@ struct WheelTestOutputs {
   std::optional<std::filesystem::path> snapshot_dir;
   double snapshot_interval = 0.5;  // s
   std::function<void(double sim_time, double total_time)> progress;
+
+  // Whole-run checkpoints (terra/checkpoint_file.hpp): the world, the samples so far,
+  // the accumulators of the current sample, the controllers' last output, the
+  // snapshot count. A run that finds a checkpoint of its fingerprint at `checkpoint`
+  // continues from it and ends as it would have uninterrupted (bit for bit on the
+  // same thread count; the series file is rewritten from the checkpointed samples and
+  // differs only in wall_per_sim_second); one that completes deletes the file. A
+  // checkpoint of another fingerprint is an error (CheckpointError).
+  std::optional<std::filesystem::path> checkpoint;
+  std::string checkpoint_fingerprint;   // the caller's identity of the run
+  double checkpoint_interval_wall = 300;  // wall seconds between checkpoints, checked every sample
+  std::int64_t checkpoint_every_steps = 0;  // also every this many steps (0: not by steps)
+  // Checked at every sample: true stops the run there, writing a checkpoint when there
+  // is a path; the result is then interrupted, not completed, and has no statistics.
+  std::function<bool()> stop_requested;
 };
 
 struct WheelTestResult {
   bool completed = false;         // ran to the end with every guard passing
+  bool interrupted = false;       // stopped by stop_requested (checkpointed if there was a path)
+  std::int64_t resumed_from_step = 0;  // the checkpoint's step this run continued from; 0 if fresh
+  int checkpoints_written = 0;
   dem::StepStatus status;         // the failing guard, if any
   std::string effects;            // what the compiled scene simulated
   int soil_particles = 0, wheel_members = 0;
   int escaped_grains = 0;         // thrown off the bed and retired (frozen) on the way
+  // wall_seconds: this process's stepping only, not the runs before a resume
   double simulated_time = 0.0, wall_seconds = 0.0;
   double window_start = 0.0, window_end = 0.0;
   std::map<std::string, WindowStats> stats;  // drawbar_pull, torque, sinkage, slip, ...

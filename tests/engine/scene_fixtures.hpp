@@ -30,6 +30,22 @@ inline dem::ContactLaw elastic_law(double mu_c = 0.0) {
   return law;
 }
 
+// A rigid row of `members` spheres along x from `first`, `spacing` apart; its centre
+// of mass in the middle, `inertia` the diagonal about it.
+inline dem::BodyDesc clump_row(int members, const dem::Vec3& first, double spacing, double radius,
+                               double mass, const dem::Vec3& inertia) {
+  dem::BodyDesc clump;
+  clump.name = "clump";
+  for (int k = 0; k < members; ++k) {
+    clump.member_positions.push_back(first + dem::Vec3(spacing * k, 0, 0));
+    clump.member_radii.push_back(radius);
+  }
+  clump.center_of_mass = first + dem::Vec3(0.5 * spacing * (members - 1), 0, 0);
+  clump.mass = mass;
+  clump.inertia = inertia.asDiagonal();
+  return clump;
+}
+
 inline double sphere_mass(double density, double radius) {
   return density * 4.0 / 3.0 * M_PI * radius * radius * radius;
 }

@@ -6,3 +6,5 @@ wheelsoil_add_test(test_snapshot LABEL terra SOURCES test_snapshot.cpp LIBS terr
 wheelsoil_add_test(test_wheel LABEL terra SOURCES test_wheel.cpp LIBS terra)
 wheelsoil_add_test(test_measurements LABEL terra SOURCES test_measurements.cpp LIBS terra)
 wheelsoil_add_test(test_wheel_experiments LABEL terra SOURCES test_wheel_experiments.cpp LIBS terra)
+wheelsoil_add_test(test_checkpoint_file LABEL terra SOURCES test_checkpoint_file.cpp LIBS terra)
+wheelsoil_add_test(test_wheel_resume LABEL terra SOURCES test_wheel_resume.cpp LIBS terra)

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "io/hdf5_file.hpp"
+#include "temp_paths.hpp"
 #include "terra/time_series.hpp"
 
 using Catch::Matchers::Contains;
@@ -15,13 +16,6 @@ using terra::TimeSeriesOptions;
 using terra::TimeSeriesWriter;
 
 namespace {
-
-std::filesystem::path temp_file(const std::string& name) {
-  const std::filesystem::path dir = WHEELSOIL_TEST_TMP;
-  std::filesystem::create_directories(dir);
-  std::filesystem::remove(dir / name);
-  return dir / name;
-}
 
 std::vector<SeriesColumn> wheel_columns() {
   return {{"time", "s", "simulated time"},
@@ -37,7 +31,7 @@ std::vector<double> row_at(int i) {
 }  // namespace
 
 TEST_CASE("rows written are read back exactly, with units and descriptions", "[series]") {
-  const auto path = temp_file("series_roundtrip.h5");
+  const auto path = fixtures::temp_path("series_roundtrip.h5");
   const int rows = 2503;  // not a multiple of flush_rows: the last partial buffer must land
   {
     TimeSeriesOptions options;
@@ -66,7 +60,7 @@ TEST_CASE("rows written are read back exactly, with units and descriptions", "[s
 }
 
 TEST_CASE("flushed rows are on disk before close, buffered ones are not", "[series]") {
-  const auto path = temp_file("series_partial.h5");
+  const auto path = fixtures::temp_path("series_partial.h5");
   TimeSeriesOptions options;
   options.flush_rows = 10;
   TimeSeriesWriter out(path, wheel_columns(), options);
@@ -79,7 +73,7 @@ TEST_CASE("flushed rows are on disk before close, buffered ones are not", "[seri
 }
 
 TEST_CASE("a wrong row size is refused with the expected columns named", "[series]") {
-  const auto path = temp_file("series_row_size.h5");
+  const auto path = fixtures::temp_path("series_row_size.h5");
   TimeSeriesWriter out(path, wheel_columns());
   CHECK_THROWS_AS(out.append({1.0, 2.0}), std::invalid_argument);
   CHECK_THROWS_WITH(out.append({1.0, 2.0}),
@@ -90,7 +84,7 @@ TEST_CASE("a wrong row size is refused with the expected columns named", "[serie
 }
 
 TEST_CASE("bad column sets are refused", "[series]") {
-  const auto path = temp_file("series_bad_columns.h5");
+  const auto path = fixtures::temp_path("series_bad_columns.h5");
   CHECK_THROWS_WITH(TimeSeriesWriter(path, {}), Contains("no columns"));
   CHECK_THROWS_WITH(TimeSeriesWriter(path, {{"a", "", ""}, {"a", "", ""}}),
                     Contains("given twice"));
@@ -102,7 +96,7 @@ TEST_CASE("bad column sets are refused", "[series]") {
 }
 
 TEST_CASE("due() samples at each multiple of the interval, whatever the step", "[series]") {
-  const auto path = temp_file("series_sampling.h5");
+  const auto path = fixtures::temp_path("series_sampling.h5");
   TimeSeriesOptions options;
   options.sample_interval = 1e-3;
   TimeSeriesWriter out(path, {{"time", "s", ""}, {"step", "1", ""}}, options);
@@ -122,7 +116,7 @@ TEST_CASE("due() samples at each multiple of the interval, whatever the step", "
 }
 
 TEST_CASE("a series can be added to an existing file", "[series]") {
-  const auto path = temp_file("series_existing.h5");
+  const auto path = fixtures::temp_path("series_existing.h5");
   {
     dem::io::Hdf5File file = dem::io::Hdf5File::create(path);
     file.write_attribute("/", "run", "wheel 1");

@@ -1,0 +1,267 @@
+#include "terra/checkpoint_file.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <optional>
+#include <utility>
+
+#include "dem/version.hpp"
+#include "io/hdf5_file.hpp"
+
+namespace terra {
+
+namespace {
+
+using dem::io::Hdf5File;
+
+constexpr const char* kFormat = "wheelsoil dem checkpoint 1";
+
+using ParticleVectors = std::vector<dem::Vec3> dem::State::*;
+const std::pair<const char*, ParticleVectors> kParticleVectors[] = {
+    {"position", &dem::State::position}, {"velocity", &dem::State::velocity},
+    {"spin", &dem::State::spin},         {"force", &dem::State::force},
+    {"torque", &dem::State::torque},
+};
+
+using BodyVector = dem::Vec3 dem::BodyState::*;
+const std::pair<const char*, BodyVector> kBodyVectors[] = {
+    {"position", &dem::BodyState::position},
+    {"velocity", &dem::BodyState::velocity},
+    {"spin", &dem::BodyState::spin},
+    {"angular_momentum", &dem::BodyState::angular_momentum},
+    {"force", &dem::BodyState::force},
+    {"torque", &dem::BodyState::torque},
+    {"contact_force", &dem::BodyState::contact_force},
+    {"contact_torque", &dem::BodyState::contact_torque},
+    {"external_force", &dem::BodyState::external_force},
+    {"external_torque", &dem::BodyState::external_torque},
+};
+
+bool valid_name(const std::string& name) {
+  return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+  });
+}
+
+// n x 3 and n x 4 (w x y z) row-major doubles
+std::vector<double> flat(const std::vector<dem::Vec3>& v) {
+  std::vector<double> out;
+  out.reserve(3 * v.size());
+  for (const dem::Vec3& x : v) out.insert(out.end(), {x.x(), x.y(), x.z()});
+  return out;
+}
+std::vector<double> flat(const std::vector<dem::Quat>& v) {
+  std::vector<double> out;
+  out.reserve(4 * v.size());
+  for (const dem::Quat& q : v) out.insert(out.end(), {q.w(), q.x(), q.y(), q.z()});
+  return out;
+}
+
+void write_vectors(Hdf5File& f, const std::string& name, const std::vector<dem::Vec3>& v) {
+  f.write_matrix(name, flat(v), v.size(), 3);
+}
+void write_quats(Hdf5File& f, const std::string& name, const std::vector<dem::Quat>& v) {
+  f.write_matrix(name, flat(v), v.size(), 4);
+}
+
+template <class Field, class Get>
+std::vector<Field> gather(const std::vector<dem::BodyState>& bodies, Get get) {
+  std::vector<Field> out;
+  for (const dem::BodyState& b : bodies) out.push_back(get(b));
+  return out;
+}
+
+void write_pairs(Hdf5File& f, const std::string& group, const dem::CheckpointPairs& p) {
+  f.write(group + "/particle", p.particle);
+  f.write(group + "/partner", p.partner);
+  f.write(group + "/image", p.image);
+  write_vectors(f, group + "/shear", p.shear);
+}
+
+// Makes what is on disk under `path` durable before the rename publishes it.
+void sync_to_disk(const std::filesystem::path& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) return;  // the rename still publishes a complete file; only power loss could hurt
+  ::fsync(fd);
+  ::close(fd);
+}
+
+// Reading, with every size checked against what the file says elsewhere.
+class Reader {
+ public:
+  explicit Reader(const std::filesystem::path& path) : path_(path), file_(Hdf5File::open_read(path)) {}
+  const Hdf5File& file() const { return file_; }
+
+  [[noreturn]] void fail(const std::string& why) const {
+    throw CheckpointError(path_.string() + ": not a usable checkpoint: " + why);
+  }
+  std::vector<dem::Vec3> vectors(const std::string& name, std::optional<std::size_t> rows) const {
+    const auto m = read_rows(name, 3, rows);
+    std::vector<dem::Vec3> out(m.rows);
+    for (std::size_t r = 0; r < m.rows; ++r) out[r] = dem::Vec3(m.data[3 * r], m.data[3 * r + 1], m.data[3 * r + 2]);
+    return out;
+  }
+  std::vector<dem::Quat> quats(const std::string& name, std::size_t rows) const {
+    const auto m = read_rows(name, 4, rows);
+    std::vector<dem::Quat> out;
+    for (std::size_t r = 0; r < m.rows; ++r)
+      out.emplace_back(m.data[4 * r], m.data[4 * r + 1], m.data[4 * r + 2], m.data[4 * r + 3]);
+    return out;
+  }
+  template <class T>
+  std::vector<T> values(const std::string& name, std::optional<std::size_t> rows) const {
+    std::vector<T> v = file_.read<T>(name);
+    if (rows && v.size() != *rows)
+      fail("'" + name + "' has " + std::to_string(v.size()) + " entries, expected " + std::to_string(*rows));
+    return v;
+  }
+  dem::CheckpointPairs pairs(const std::string& group) const {
+    dem::CheckpointPairs p;
+    p.partner = values<std::int32_t>(group + "/partner", std::nullopt);
+    const std::size_t n = p.partner.size();
+    p.particle = values<std::int32_t>(group + "/particle", n);
+    p.image = values<std::uint8_t>(group + "/image", n);
+    p.shear = vectors(group + "/shear", n);
+    return p;
+  }
+  template <class T>
+  T attribute(const char* key) const { return file_.read_attribute<T>("/", key); }
+
+ private:
+  dem::io::Matrix<double> read_rows(const std::string& name, std::size_t cols,
+                                    std::optional<std::size_t> rows) const {
+    auto m = file_.read_matrix<double>(name);
+    if (m.cols != cols || (rows && m.rows != *rows))
+      fail("'" + name + "' is " + std::to_string(m.rows) + " x " + std::to_string(m.cols) + ", expected " +
+           (rows ? std::to_string(*rows) : std::string("n")) + " x " + std::to_string(cols));
+    return m;
+  }
+  std::filesystem::path path_;
+  Hdf5File file_;
+};
+
+}  // namespace
+
+void write_checkpoint(const std::filesystem::path& path, const dem::Checkpoint& c,
+                      const std::string& fingerprint, const CheckpointExtras& extras) {
+  for (const auto& [name, values] : extras)
+    if (!valid_name(name))
+      throw std::invalid_argument("checkpoint extra '" + name + "': names are letters, digits and '_'");
+  const dem::State& st = c.state;
+  const std::filesystem::path partial = path.string() + ".partial";
+  {
+    Hdf5File f = Hdf5File::create(partial);
+    for (const auto& [name, field] : kParticleVectors) write_vectors(f, std::string("/particles/") + name, st.*field);
+    for (const auto& [name, field] : kBodyVectors)
+      write_vectors(f, std::string("/bodies/") + name,
+                    gather<dem::Vec3>(st.bodies, [field](const dem::BodyState& b) { return b.*field; }));
+    write_quats(f, "/bodies/orientation",
+                gather<dem::Quat>(st.bodies, [](const dem::BodyState& b) { return b.orientation; }));
+    f.write("/bodies/contacts",
+            gather<std::int32_t>(st.bodies, [](const dem::BodyState& b) { return b.contacts; }));
+    write_vectors(f, "/bodies/reference_position", c.body_reference_position);
+    write_quats(f, "/bodies/reference_orientation", c.body_reference_orientation);
+    f.write("/bodies/last_contacts", c.contacts.body_contacts);
+    std::vector<dem::Vec3> wall_point, wall_velocity;
+    std::vector<double> normal_force, filtered_force;
+    for (const dem::WallState& w : st.walls) {
+      wall_point.push_back(w.point);
+      wall_velocity.push_back(w.velocity);
+      normal_force.push_back(w.normal_force);
+      filtered_force.push_back(w.filtered_force);
+    }
+    write_vectors(f, "/walls/point", wall_point);
+    write_vectors(f, "/walls/velocity", wall_velocity);
+    f.write("/walls/normal_force", normal_force);
+    f.write("/walls/filtered_force", filtered_force);
+    write_vectors(f, "/walls/shear", c.wall_shear);
+    write_pairs(f, "/lists/spheres", c.sphere_pairs);
+    write_pairs(f, "/lists/members", c.member_pairs);
+    write_vectors(f, "/lists/reference_position", c.reference_position);
+    f.write("/retired", c.retired);
+    for (const auto& [name, values] : extras) f.write("/extras/" + name, values);
+    f.write_attribute("/", "fingerprint", fingerprint);
+    f.write_attribute("/", "format", kFormat);
+    f.write_attribute("/", "engine_version", dem::kEngineVersion);
+    f.write_attribute("/", "sphere_count", c.sphere_count);
+    f.write_attribute("/", "time", st.time);
+    f.write_attribute("/", "step", st.step);
+    f.write_attribute("/", "list_builds", c.list_builds);
+    f.write_attribute("/", "contacts", c.contacts.contacts);
+    f.write_attribute("/", "worst_overlap_ratio", c.contacts.worst_overlap_ratio);
+    f.write_attribute("/", "worst_i", c.contacts.worst_i);
+    f.write_attribute("/", "worst_j", c.contacts.worst_j);
+  }
+  sync_to_disk(partial);
+  std::filesystem::rename(partial, path);  // atomic within a file system
+}
+
+LoadedCheckpoint read_checkpoint(const std::filesystem::path& path, const std::string& fingerprint) {
+  const Reader in(path);
+  const Hdf5File& f = in.file();
+  if (!f.has_attribute("/", "format") || in.attribute<std::string>("format") != kFormat)
+    in.fail("no format attribute '" + std::string(kFormat) + "'");
+  const std::string stored = in.attribute<std::string>("fingerprint");
+  if (stored != fingerprint)
+    throw CheckpointError(path.string() + ": checkpoint of another run: its fingerprint is '" + stored +
+                          "', this run's is '" + fingerprint + "'");
+  const std::string version = in.attribute<std::string>("engine_version");
+  if (version != dem::kEngineVersion)
+    throw CheckpointError(path.string() + ": checkpoint written by engine version " + version +
+                          ", this is " + dem::kEngineVersion);
+
+  LoadedCheckpoint out;
+  dem::Checkpoint& c = out.world;
+  dem::State& st = c.state;
+  std::optional<std::size_t> particles;  // as many as the first dataset (positions) has
+  for (const auto& [name, field] : kParticleVectors) {
+    st.*field = in.vectors(std::string("/particles/") + name, particles);
+    particles = (st.*field).size();
+  }
+  std::optional<std::size_t> rows;
+  for (const auto& [name, field] : kBodyVectors) {
+    const std::vector<dem::Vec3> v = in.vectors(std::string("/bodies/") + name, rows);
+    rows = v.size();
+    st.bodies.resize(v.size());
+    for (std::size_t b = 0; b < v.size(); ++b) st.bodies[b].*field = v[b];
+  }
+  const std::size_t bodies = st.bodies.size();
+  const std::vector<dem::Quat> orientation = in.quats("/bodies/orientation", bodies);
+  const std::vector<std::int32_t> body_contacts = in.values<std::int32_t>("/bodies/contacts", bodies);
+  for (std::size_t b = 0; b < bodies; ++b) {
+    st.bodies[b].orientation = orientation[b];
+    st.bodies[b].contacts = body_contacts[b];
+  }
+  c.body_reference_position = in.vectors("/bodies/reference_position", bodies);
+  c.body_reference_orientation = in.quats("/bodies/reference_orientation", bodies);
+  c.contacts.body_contacts = in.values<std::int32_t>("/bodies/last_contacts", bodies);
+  const std::vector<dem::Vec3> wall_point = in.vectors("/walls/point", std::nullopt);
+  const std::size_t walls = wall_point.size();
+  const std::vector<dem::Vec3> wall_velocity = in.vectors("/walls/velocity", walls);
+  const std::vector<double> normal_force = in.values<double>("/walls/normal_force", walls);
+  const std::vector<double> filtered_force = in.values<double>("/walls/filtered_force", walls);
+  st.walls.resize(walls);
+  for (std::size_t w = 0; w < walls; ++w)
+    st.walls[w] = {wall_point[w], wall_velocity[w], normal_force[w], filtered_force[w]};
+  c.sphere_count = static_cast<int>(in.attribute<std::int64_t>("sphere_count"));
+  c.wall_shear = in.vectors("/walls/shear", std::nullopt);
+  c.sphere_pairs = in.pairs("/lists/spheres");
+  c.member_pairs = in.pairs("/lists/members");
+  c.reference_position = in.vectors("/lists/reference_position", std::nullopt);
+  c.retired = in.values<std::int32_t>("/retired", std::nullopt);
+  st.time = in.attribute<double>("time");
+  st.step = in.attribute<std::int64_t>("step");
+  c.list_builds = in.attribute<std::int64_t>("list_builds");
+  c.contacts.contacts = static_cast<int>(in.attribute<std::int64_t>("contacts"));
+  c.contacts.worst_overlap_ratio = in.attribute<double>("worst_overlap_ratio");
+  c.contacts.worst_i = static_cast<int>(in.attribute<std::int64_t>("worst_i"));
+  c.contacts.worst_j = static_cast<int>(in.attribute<std::int64_t>("worst_j"));
+  if (f.has("/extras"))
+    for (const std::string& name : f.children("/extras")) out.extras[name] = f.read<double>("/extras/" + name);
+  return out;
+}
+
+}  // namespace terra
