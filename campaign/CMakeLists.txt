@@ -1,10 +1,24 @@
-# campaign_core: studies, store, runner; the `campaign` executable is a thin main over it.
+# campaign_core: studies, store, runner, reports; the `campaign` executable is a thin main over it.
 add_library(campaign_core STATIC
-  store/sqlite_db.cpp
-  study/yaml_doc.cpp
   cli/app.cpp
+  cli/export_command.cpp
+  cli/plan_command.cpp
+  cli/query_command.cpp
+  cli/run_command.cpp
   cli/run_one_command.cpp
+  cli/status_command.cpp
+  cli/worker_command.cpp
+  report/table.cpp
+  run/coordinator.cpp
+  run/outcome.cpp
+  run/run_scene.cpp
   scene/scene_file.cpp
+  store/campaign_store.cpp
+  store/schema.cpp
+  store/sqlite_db.cpp
+  study/study.cpp
+  study/units.cpp
+  study/yaml_doc.cpp
 )
 target_include_directories(campaign_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(campaign_core

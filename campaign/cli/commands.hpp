@@ -1,9 +1,28 @@
 #pragma once
 // The subcommand factories, one per cli/<name>_command.cpp, listed in app.cpp.
+#include <iosfwd>
+#include <optional>
+#include <string>
+
 #include "cli/app.hpp"
+#include "study/study.hpp"
 
 namespace campaign {
 
+Subcommand add_plan_command(CLI::App& parent, const CliStreams& streams);
+Subcommand add_run_command(CLI::App& parent, const CliStreams& streams);
+Subcommand add_status_command(CLI::App& parent, const CliStreams& streams);
+Subcommand add_query_command(CLI::App& parent, const CliStreams& streams);
+Subcommand add_export_command(CLI::App& parent, const CliStreams& streams);
 Subcommand add_run_one_command(CLI::App& parent, const CliStreams& streams);
+Subcommand add_worker_command(CLI::App& parent, const CliStreams& streams);
+
+// The study of `file` at `preset` ("" for its default preset), or nothing after
+// printing "campaign <command>: file:line:column: ..." on err.
+std::optional<Study> load_study_or_report(const std::string& command, const std::string& file,
+                                          const std::string& preset, std::ostream& err);
+
+// --db with its default (campaign.db in the working folder), for every command that reads it.
+void add_store_options(CLI::App& cmd, std::string& db);
 
 }  // namespace campaign

@@ -12,7 +12,7 @@
 #include "cli/commands.hpp"
 #include "scene/scene_file.hpp"
 #include "study/yaml_doc.hpp"
-#include "terra/bed_file.hpp"
+#include "run/run_scene.hpp"
 
 namespace campaign {
 
@@ -23,27 +23,8 @@ struct RunOneOptions {
   int threads = 0;
   std::string out_dir = "runs";
   std::string bed_cache = ".campaign/beds";
+  double checkpoint_interval = 0.0;
 };
-
-terra::SoilBed bed_for(const SceneFile& s, const RunOneOptions& o, std::ostream& out, int threads) {
-  const std::string key = terra::bed_key(s.block, s.bed);
-  const std::filesystem::path path = std::filesystem::path(o.bed_cache) / (key + ".h5");
-  if (std::filesystem::exists(path)) {
-    terra::LoadedBed loaded = terra::load_bed(path.string());
-    if (loaded.key != key)
-      throw std::runtime_error(path.string() + " holds bed " + loaded.key + ", not " + key);
-    fmt::print(out, "bed {}: from the cache {}\n", key, path.string());
-    return std::move(loaded.bed);
-  }
-  fmt::print(out, "bed {}: building (PAPER.md §3: pour, compress at {} Pa, relax, tile, carve, freeze)\n",
-             key, s.block.compaction_pressure);
-  const terra::SoilBlock block = terra::build_block(
-      s.block, threads, [&out](const std::string& line) { fmt::print(out, "  block: {}\n", line); });
-  terra::SoilBed bed = terra::tile_and_carve(block, s.bed, s.block.material, threads);
-  std::filesystem::create_directories(path.parent_path());
-  terra::save_bed(path.string(), bed, terra::bed_key_text(s.block, s.bed));
-  return bed;
-}
 
 void print_stats(std::ostream& out, const terra::WheelTestResult& r) {
   fmt::print(out, "window {:.3f} - {:.3f} s; mean with its batch-means standard error\n",
@@ -64,33 +45,29 @@ int run_one(const RunOneOptions& o, const CliStreams& io) {
     return 2;
   }
   const int threads = o.threads;
-  const terra::SoilBed bed = bed_for(s, o, io.out, threads);
+  const terra::SoilBed bed =
+      obtain_bed(s, o.bed_cache, threads, [&io](const std::string& line) { fmt::print(io.out, "{}\n", line); });
   const terra::BedFigures& f = bed.figures;
   fmt::print(io.out, "bed: {} spheres ({} frozen), bulk density {:.0f} kg/m^3, solid fraction {:.3f}, "
              "coordination {:.2f}, built in {:.1f} s\n",
              f.particles, f.frozen, f.bulk_density, f.solid_fraction, f.coordination, f.build_seconds);
 
-  const terra::WheelSpec wheel = terra::make_wheel_spec(s.wheel);
-  const std::filesystem::path run_dir =
-      std::filesystem::path(o.out_dir) / std::filesystem::path(o.scene).stem();
-  std::filesystem::create_directories(run_dir);
-  terra::WheelTestOutputs outputs;
-  if (s.write_series) outputs.series = run_dir / "series.h5";
-  if (s.snapshot_interval > 0) {
-    outputs.snapshot_dir = run_dir / "snapshots";
-    outputs.snapshot_interval = s.snapshot_interval;
-  }
+  RunSceneOptions run;
+  run.run_dir = std::filesystem::path(o.out_dir) / std::filesystem::path(o.scene).stem();
+  run.threads = threads;
+  run.fingerprint = run_id(s);
+  run.checkpoint_interval = o.checkpoint_interval;
   double next_report = 0.0;
-  outputs.progress = [&](double t, double total) {
+  run.progress = [&](double t, double total) {
     if (t < next_report) return;
     next_report += total / 20;
     fmt::print(io.out, "  t = {:.3f} / {:.3f} s\n", t, total);
     io.out.flush();
   };
-  fmt::print(io.out, "run: {} with the {} wheel ({} members), {} s at dt {} s\n",
-             terra::experiment_name(s.drive.experiment), s.wheel_type, wheel.body.member_positions.size(),
+  fmt::print(io.out, "run {}: {} with the {} wheel, {} s at dt {} s\n", run.fingerprint,
+             terra::experiment_name(s.drive.experiment), s.wheel_type,
              s.drive.rest_time + s.drive.ramp_time + s.drive.hold_time, s.drive.dt);
-  const terra::WheelTestResult r = terra::run_wheel_test(bed, wheel, s.drive, threads, outputs);
+  const terra::WheelTestResult r = run_scene(s, bed, run);
   fmt::print(io.out, "effects: {}; grains thrown off the bed: {}\n", r.effects, r.escaped_grains);
   fmt::print(io.out, "simulated {:.3f} s in {:.1f} s wall ({:.1f} s per simulated second); gains k_v {:.4g} N s/m, "
              "k_w {:.4g} N m s\n",
@@ -105,7 +82,7 @@ int run_one(const RunOneOptions& o, const CliStreams& io) {
     for (size_t k = 0; k < values.size(); ++k)
       fmt::print(io.out, "{} at t = {} s: {:.5g}\n", name, s.drive.report_times[k], values[k]);
   fmt::print(io.out, "tracking: {} ({})\n", r.tracking_ok ? "held" : "NOT HELD", r.tracking_message);
-  if (outputs.series) fmt::print(io.out, "time series: {}\n", outputs.series->string());
+  if (s.write_series) fmt::print(io.out, "time series: {}\n", (run.run_dir / "series.h5").string());
   return r.tracking_ok ? 0 : 4;
 }
 
@@ -119,6 +96,8 @@ Subcommand add_run_one_command(CLI::App& parent, const CliStreams& streams) {
   cmd->add_option("-j,--threads", o->threads, "OpenMP threads (0: all cores)");
   cmd->add_option("--out", o->out_dir, "folder for the run's time series and snapshots");
   cmd->add_option("--bed-cache", o->bed_cache, "folder of cached soil beds (one HDF5 file per bed key)");
+  cmd->add_option("--checkpoint-interval", o->checkpoint_interval,
+                  "wall seconds between checkpoints in the run folder (0: none); a rerun resumes from one");
   return {cmd, [o, &streams]() { return run_one(*o, streams); }};
 }
 

@@ -1,12 +1,29 @@
 #include "scene/scene_file.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <sstream>
 
-#include "study/yaml_doc.hpp"
+#include "study/units.hpp"
 
 namespace campaign {
 
 namespace {
+
+using D = Dimension;
+
+// the keys of each section: check_keys and study overrides (is_scene_key) use the same lists
+constexpr std::array<std::string_view, 5> kSections{"experiment", "wheel", "bed", "drive", "outputs"};
+constexpr std::array<std::string_view, 3> kWheelKeys{"type", "mass", "member_scale"};
+constexpr std::array<std::string_view, 10> kBedKeys{"width", "length", "depth", "amplitude", "wavenumber",
+                                                    "phase", "min_diameter", "max_diameter", "seed", "block_side"};
+constexpr std::array<std::string_view, 17> kDriveKeys{
+    "forward_speed", "slip", "spin", "rest", "ramp", "hold", "window", "periods", "lead_in",
+    "min_periods", "dt", "sample_interval", "slip_tolerance", "speed_tolerance", "report_times",
+    "force_gain", "torque_gain"};
+constexpr std::array<std::string_view, 2> kOutputKeys{"series", "snapshot_interval"};
 
 terra::Experiment experiment_from(const YamlNode& node) {
   const std::string name = node.as<std::string>();
@@ -22,22 +39,23 @@ void positive(const YamlNode& parent, std::string_view key, double value) {
   parent.fail(std::string(key) + " must be positive");
 }
 
-}  // namespace
+// %.17g round-trips a double exactly
+std::string exact(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
 
-SceneFile load_scene_file(const std::filesystem::path& path) {
-  const YamlDoc doc = load_yaml_file(path);
-  const YamlNode root = doc.root();
-  root.check_keys({"experiment", "wheel", "bed", "drive", "outputs"});
-  SceneFile s;
-  s.source = path.string();
-  terra::WheelTestParams& d = s.drive;
-  d.experiment = experiment_from(root.at("experiment"));
+std::string exact_list(const std::vector<double>& values) {
+  std::string s = "[";
+  for (size_t i = 0; i < values.size(); ++i) s += (i ? ", " : "") + exact(values[i]);
+  return s + "]";
+}
 
-  // the wheel: Table 3 (PAPER.md §4); the digging test carries 11 kg (Table 5)
-  const YamlNode wheel = root.at("wheel");
-  wheel.check_keys({"type", "mass", "member_scale"});
+void read_wheel(const YamlNode& wheel, SceneFile& s) {
+  wheel.check_keys(kWheelKeys);
   s.wheel_type = wheel.required<std::string>("type");
-  const bool digging = d.experiment == terra::Experiment::kDigging;
+  const bool digging = s.drive.experiment == terra::Experiment::kDigging;
   if (s.wheel_type == "ding") {
     s.wheel = terra::WheelParams::ding();
   } else if (s.wheel_type == "mer") {
@@ -45,61 +63,74 @@ SceneFile load_scene_file(const std::filesystem::path& path) {
   } else {
     wheel.at("type").fail("unknown wheel '" + s.wheel_type + "' (expected ding or mer)");
   }
-  s.wheel.mass = wheel.optional<double>("mass", s.wheel.mass);
-  s.wheel.member_scale = wheel.optional<double>("member_scale", 1.0);
+  s.wheel.mass = quantity_or(wheel, "mass", D::kMass, s.wheel.mass);
+  s.wheel.member_scale = quantity_or(wheel, "member_scale", D::kNone, 1.0);
   positive(wheel, "mass", s.wheel.mass);
+  positive(wheel, "member_scale", s.wheel.member_scale);
+}
 
-  // the bed (PAPER.md §3, §6): Table 4-6 sizes; the profile in rad/m
-  // a section left out entirely takes the paper's values too
-  const YamlDoc empty = load_yaml_string("{}", s.source);
-  const YamlNode bed = root.find("bed").value_or(empty.root());
-  bed.check_keys({"width", "length", "depth", "amplitude", "wavenumber", "phase", "min_diameter",
-                  "max_diameter", "seed", "block_side"});
+void read_bed(const YamlNode& bed, SceneFile& s) {
+  bed.check_keys(kBedKeys);
   // defaults: the paper's bed for the experiment (Tables 4-6)
-  const double paper_length = digging ? 0.6 : d.experiment == terra::Experiment::kRoughDrive ? 2.5 : 0.75;
-  s.bed.width = bed.optional<double>("width", 0.3);
-  s.bed.length = bed.optional<double>("length", paper_length);
-  s.bed.depth = bed.optional<double>("depth", 0.15);
-  s.bed.profile.amplitude = bed.optional<double>("amplitude", 0.0);
-  s.bed.profile.wavenumber = bed.optional<double>("wavenumber", 0.0);
-  s.bed.profile.phase = bed.optional<double>("phase", 0.0);
+  const terra::Experiment e = s.drive.experiment;
+  const double paper_length =
+      e == terra::Experiment::kDigging ? 0.6 : e == terra::Experiment::kRoughDrive ? 2.5 : 0.75;
+  s.bed.width = quantity_or(bed, "width", D::kLength, 0.3);
+  const std::optional<YamlNode> length = bed.find("length");
+  const bool auto_length = length && length->is_scalar() && length->as<std::string>() == "auto";
+  s.bed.length = auto_length ? 0.0 : quantity_or(bed, "length", D::kLength, paper_length);
+  s.bed.depth = quantity_or(bed, "depth", D::kLength, 0.15);
+  s.bed.profile.amplitude = quantity_or(bed, "amplitude", D::kLength, 0.0);
+  s.bed.profile.wavenumber = quantity_or(bed, "wavenumber", D::kWavenumber, 0.0);
+  s.bed.profile.phase = quantity_or(bed, "phase", D::kNone, 0.0);
   positive(bed, "width", s.bed.width);
-  positive(bed, "length", s.bed.length);
+  if (!auto_length) positive(bed, "length", s.bed.length);
   positive(bed, "depth", s.bed.depth);
+  if (s.bed.profile.amplitude < 0) bed.at("amplitude").fail("must not be negative");
   if (!s.bed.profile.flat() && !(s.bed.profile.wavenumber > 0))
-    bed.at("wavenumber").fail("a rough profile needs a positive wavenumber (rad/m)");
-  s.block.min_diameter = bed.optional<double>("min_diameter", 4e-3);
-  s.block.max_diameter = bed.optional<double>("max_diameter", 8e-3);
+    (bed.has("wavenumber") ? bed.at("wavenumber") : bed)
+        .fail("a rough profile needs a positive wavenumber (rad/m)");
+  if (s.bed.profile.flat()) s.bed.profile.wavenumber = s.bed.profile.phase = 0.0;  // one flat bed, one id
+  s.block.min_diameter = quantity_or(bed, "min_diameter", D::kLength, 4e-3);
+  s.block.max_diameter = quantity_or(bed, "max_diameter", D::kLength, 8e-3);
   if (!(s.block.min_diameter > 0 && s.block.max_diameter >= s.block.min_diameter))
     bed.fail("needs 0 < min_diameter <= max_diameter");
   s.block.seed = static_cast<std::uint64_t>(bed.optional<std::int64_t>("seed", 1));
-  s.block.side = bed.optional<double>("block_side", 0.025);
+  s.block.side = quantity_or(bed, "block_side", D::kLength, 0.025);
+  positive(bed, "block_side", s.block.side);
   s.block.height = terra::required_block_height(s.bed, s.block.max_diameter) * 1.05;
+}
 
-  // the drive (PAPER.md §5-6)
-  if (!digging && !root.has("drive"))
-    root.fail("missing required section 'drive' (a " + std::string(terra::experiment_name(d.experiment)) +
-              " needs at least its 'slip')");
-  const YamlNode drive = root.find("drive").value_or(empty.root());
-  drive.check_keys({"forward_speed", "slip", "spin", "rest", "ramp", "hold", "window", "min_periods",
-                    "dt", "sample_interval", "slip_tolerance", "speed_tolerance", "report_times",
-                    "force_gain", "torque_gain"});
+void read_drive(const YamlNode& drive, SceneFile& s) {
+  drive.check_keys(kDriveKeys);
+  terra::WheelTestParams& d = s.drive;
   // defaults: the paper's schedule for the experiment (Tables 4-6; the rough runs'
   // 20 s at constant speed read as 0.5 s rest + 0.5 s ramp + 19 s hold)
+  const bool digging = d.experiment == terra::Experiment::kDigging;
   const bool rough = d.experiment == terra::Experiment::kRoughDrive;
-  d.forward_speed = drive.optional<double>("forward_speed", digging ? 0.0 : rough ? 0.1 : 0.01);
-  d.slip = digging ? 0.0 : drive.required<double>("slip");
-  d.spin = drive.optional<double>("spin", 0.3);
-  d.rest_time = drive.optional<double>("rest", 0.5);
-  d.ramp_time = drive.optional<double>("ramp", 0.5);
-  d.hold_time = drive.optional<double>("hold", digging ? 10.0 : rough ? 19.0 : 15.0);
-  d.window = drive.optional<double>("window", rough ? d.hold_time : std::min(5.0, d.hold_time));
+  d.forward_speed = quantity_or(drive, "forward_speed", D::kSpeed, digging ? 0.0 : rough ? 0.1 : 0.01);
+  d.slip = digging ? 0.0 : quantity(drive.at("slip"), D::kNone);
+  d.spin = quantity_or(drive, "spin", D::kAngularSpeed, 0.3);
+  d.rest_time = quantity_or(drive, "rest", D::kTime, 0.5);
+  d.ramp_time = quantity_or(drive, "ramp", D::kTime, 0.5);
+  d.hold_time = quantity_or(drive, "hold", D::kTime, digging ? 10.0 : rough ? 19.0 : 15.0);
+  d.window = quantity_or(drive, "window", D::kTime, rough ? d.hold_time : std::min(5.0, d.hold_time));
   d.min_periods = static_cast<int>(drive.optional<std::int64_t>("min_periods", 2));
-  d.dt = drive.optional<double>("dt", 3e-5);
-  d.sample_interval = drive.optional<double>("sample_interval", 1e-3);
-  d.slip_tolerance = drive.optional<double>("slip_tolerance", 0.01);
-  d.speed_tolerance = drive.optional<double>("speed_tolerance", 0.02);
-  d.report_times = drive.optional<std::vector<double>>("report_times", {});
+  if (const auto periods = drive.find("periods"); periods && !s.bed.profile.flat()) {
+    // derived: a window of N whole profile periods, and the hold that contains it
+    if (!rough) periods->fail("periods applies to a rough_drive only");
+    const double n = quantity(*periods, D::kNone);
+    if (!(n >= 1)) periods->fail("must be at least 1");
+    d.window = n * s.bed.profile.period() / d.forward_speed;
+    d.hold_time = quantity_or(drive, "lead_in", D::kTime, 1.0) + d.window;
+  }
+  d.dt = quantity_or(drive, "dt", D::kTime, 3e-5);
+  d.sample_interval = quantity_or(drive, "sample_interval", D::kTime, 1e-3);
+  d.slip_tolerance = quantity_or(drive, "slip_tolerance", D::kNone, 0.01);
+  d.speed_tolerance = quantity_or(drive, "speed_tolerance", D::kNone, 0.02);
+  d.report_times.clear();
+  if (const auto times = drive.find("report_times"))
+    for (const YamlNode& t : times->items()) d.report_times.push_back(quantity(t, D::kTime));
   d.gains.force_per_speed_error = drive.optional<double>("force_gain", 0.0);
   d.gains.torque_per_spin_error = drive.optional<double>("torque_gain", 0.0);
   if (!digging) positive(drive, "forward_speed", d.forward_speed);
@@ -107,13 +138,143 @@ SceneFile load_scene_file(const std::filesystem::path& path) {
   positive(drive, "hold", d.hold_time);
   positive(drive, "dt", d.dt);
   s.block.dt = d.dt;
+}
 
+// bed.length: auto (see the header)
+double auto_bed_length(const SceneFile& s) {
+  const double outer = terra::outer_radius(s.wheel);
+  const double grain = s.block.max_diameter;
+  const terra::WheelTestParams& d = s.drive;
+  const double travel = d.forward_speed * (0.5 * d.ramp_time + d.hold_time);
+  // start: frozen edge + outer radius + a grain (wheel_test's placement); end: the same
+  return 2.0 * (grain + outer + grain) + travel + 2.0 * grain;
+}
+
+}  // namespace
+
+SceneFile load_scene(const YamlNode& root) {
+  root.check_keys(kSections);
+  SceneFile s;
+  s.source = root.file();
+  s.drive.experiment = experiment_from(root.at("experiment"));
+  const bool digging = s.drive.experiment == terra::Experiment::kDigging;
+  // a section left out entirely takes the paper's values
+  const YamlDoc empty = load_yaml_string("{}", s.source);
+  read_wheel(root.at("wheel"), s);
+  const YamlNode bed = root.find("bed").value_or(empty.root());
+  read_bed(bed, s);
+  if (!digging && !root.has("drive"))
+    root.fail("missing required section 'drive' (a " + std::string(terra::experiment_name(s.drive.experiment)) +
+              " needs at least its 'slip')");
+  read_drive(root.find("drive").value_or(empty.root()), s);
+  if (s.bed.length == 0.0) {
+    s.bed.length = auto_bed_length(s);
+    s.block.height = terra::required_block_height(s.bed, s.block.max_diameter) * 1.05;
+  }
   if (const auto outputs = root.find("outputs")) {
-    outputs->check_keys({"series", "snapshot_interval"});
+    outputs->check_keys(kOutputKeys);
     s.write_series = outputs->optional<bool>("series", true);
-    s.snapshot_interval = outputs->optional<double>("snapshot_interval", 0.0);
+    s.snapshot_interval = quantity_or(*outputs, "snapshot_interval", D::kTime, 0.0);
   }
   return s;
+}
+
+bool is_scene_key(std::string_view path) {
+  const auto dot = path.find('.');
+  if (dot == std::string_view::npos) return path == "experiment";
+  const std::string_view section = path.substr(0, dot), key = path.substr(dot + 1);
+  const auto in = [key](const auto& keys) { return std::find(keys.begin(), keys.end(), key) != keys.end(); };
+  if (section == "wheel") return in(kWheelKeys);
+  if (section == "bed") return in(kBedKeys);
+  if (section == "drive") return in(kDriveKeys);
+  if (section == "outputs") return in(kOutputKeys);
+  return false;
+}
+
+SceneFile load_scene_file(const std::filesystem::path& path) { return load_scene(load_yaml_file(path).root()); }
+
+std::vector<std::pair<std::string, std::string>> physics_fields(const SceneFile& s) {
+  const terra::WheelTestParams& d = s.drive;
+  return {
+      {"experiment", terra::experiment_name(d.experiment)},
+      {"wheel.type", s.wheel_type},
+      {"wheel.mass", exact(s.wheel.mass)},
+      {"wheel.member_scale", exact(s.wheel.member_scale)},
+      {"bed.width", exact(s.bed.width)},
+      {"bed.length", exact(s.bed.length)},
+      {"bed.depth", exact(s.bed.depth)},
+      {"bed.amplitude", exact(s.bed.profile.amplitude)},
+      {"bed.wavenumber", exact(s.bed.profile.wavenumber)},
+      {"bed.phase", exact(s.bed.profile.phase)},
+      {"bed.min_diameter", exact(s.block.min_diameter)},
+      {"bed.max_diameter", exact(s.block.max_diameter)},
+      {"bed.seed", std::to_string(s.block.seed)},
+      {"bed.block_side", exact(s.block.side)},
+      {"drive.forward_speed", exact(d.forward_speed)},
+      {"drive.slip", exact(d.slip)},
+      {"drive.spin", exact(d.spin)},
+      {"drive.rest", exact(d.rest_time)},
+      {"drive.ramp", exact(d.ramp_time)},
+      {"drive.hold", exact(d.hold_time)},
+      {"drive.window", exact(d.window)},
+      {"drive.min_periods", std::to_string(d.min_periods)},
+      {"drive.dt", exact(d.dt)},
+      {"drive.sample_interval", exact(d.sample_interval)},
+      {"drive.slip_tolerance", exact(d.slip_tolerance)},
+      {"drive.speed_tolerance", exact(d.speed_tolerance)},
+      {"drive.report_times", exact_list(d.report_times)},
+      {"drive.force_gain", exact(d.gains.force_per_speed_error)},
+      {"drive.torque_gain", exact(d.gains.torque_per_spin_error)},
+  };
+}
+
+std::string hash_hex(std::string_view text) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (const unsigned char c : text) h = (h ^ c) * 1099511628211ULL;
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+std::string run_key_text(const SceneFile& s) {
+  std::string text;
+  for (const auto& [key, value] : physics_fields(s)) text += key + "=" + value + "\n";
+  return text;
+}
+
+std::string run_id(const SceneFile& s) { return hash_hex(run_key_text(s)); }
+
+std::string spec_json(const SceneFile& s) {
+  std::string json = "{";
+  bool first = true;
+  for (const auto& [key, value] : physics_fields(s)) {
+    const bool text = key == "experiment" || key == "wheel.type";
+    json += (first ? "\"" : ",\"") + key + "\":" + (text ? "\"" + value + "\"" : value);
+    first = false;
+  }
+  return json + "}";
+}
+
+std::string resolved_scene_yaml(const SceneFile& s) {
+  std::ostringstream os;
+  os << "# resolved: every value as the run used it (run id " << run_id(s) << ")\n";
+  std::string section;
+  for (const auto& [key, value] : physics_fields(s)) {
+    const auto dot = key.find('.');
+    if (dot == std::string::npos) {
+      os << key << ": " << value << "\n";
+      continue;
+    }
+    if (key.substr(0, dot) != section) {
+      section = key.substr(0, dot);
+      os << section << ":\n";
+    }
+    if (section == "drive" && s.drive.experiment == terra::Experiment::kDigging && key == "drive.slip") continue;
+    os << "  " << key.substr(dot + 1) << ": " << value << "\n";
+  }
+  os << "outputs:\n  series: " << (s.write_series ? "true" : "false") << "\n  snapshot_interval: "
+     << exact(s.snapshot_interval) << "\n";
+  return os.str();
 }
 
 }  // namespace campaign

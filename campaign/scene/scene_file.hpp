@@ -1,22 +1,38 @@
 #pragma once
-// A single-wheel scene described in YAML, for `campaign run-one`: which experiment,
-// which wheel, which bed, and the drive. Values are SI numbers; every key is
-// checked, and an error names the file, line, column and key. A key left out takes
-// the paper's value for that experiment (PAPER.md Tables 3-6): bed 0.3 m wide and
-// 0.15 m deep, 0.75 / 0.6 / 2.5 m long (slip drive / digging / rough drive); speed
-// 0.01 / - / 0.1 m/s; spin 0.3 rad/s when digging; rest 0.5 s, ramp 0.5 s, hold
-// 15 / 10 / 19 s; dt 3e-5 s; wheel mass 8.155 kg (11 kg digging); 4-8 mm grains.
-// Only `experiment`, `wheel.type` and (except digging) `drive.slip` need saying.
+// A single-wheel scene described in YAML: which experiment, which wheel, which
+// bed, and the drive. It is what `campaign run-one` reads, and what a study's
+// base + preset + matrix row resolve to for each run. Values are SI numbers or
+// strings with a unit ("6.5 mm", "0.3 rad/s"; study/units.hpp); every key is
+// checked, and an error names the file, line, column and key. A key left out
+// takes the paper's value for that experiment (PAPER.md Tables 3-6): bed 0.3 m
+// wide and 0.15 m deep, 0.75 / 0.6 / 2.5 m long (slip drive / digging / rough
+// drive); speed 0.01 / - / 0.1 m/s; spin 0.3 rad/s when digging; rest 0.5 s,
+// ramp 0.5 s, hold 15 / 10 / 19 s; dt 3e-5 s; wheel mass 8.155 kg (11 kg
+// digging); 4-8 mm grains. Only `experiment`, `wheel.type` and (except digging)
+// `drive.slip` need saying.
 //
 //   experiment: rough_drive          # slip_drive | digging | rough_drive
-//   wheel: {type: mer, mass: 8.155, member_scale: 1}
-//   bed: {width: 0.3, length: 2.5, depth: 0.15, amplitude: 0.0195, wavenumber: 32.2,
-//         min_diameter: 0.004, max_diameter: 0.008, seed: 1}
-//   drive: {forward_speed: 0.1, slip: 0.05, rest: 0.5, ramp: 0.5, hold: 19, window: 10, dt: 3e-5}
+//   wheel: {type: mer, mass: 8.155 kg, member_scale: 1}
+//   bed: {width: 0.3 m, length: 2.5 m, depth: 0.15 m, amplitude: 19.5 mm, wavenumber: 32.2 rad/m,
+//         min_diameter: 4 mm, max_diameter: 8 mm, seed: 1}
+//   drive: {forward_speed: 0.1 m/s, slip: 0.05, rest: 0.5 s, ramp: 0.5 s, hold: 19 s, window: 10 s, dt: 3e-5}
 //   outputs: {series: true, snapshot_interval: 0}
+//
+// Derived values (resolved when the scene is read, so a run's record holds the
+// numbers it ran with):
+//  - drive.periods: N (rough drives): the window is N whole profile periods at the
+//    forward speed and the hold is drive.lead_in (default 1 s) plus that window; this
+//    replaces drive.hold and drive.window, which still apply on a flat bed (a study's
+//    flat controls).
+//  - bed.length: auto: the wheel's start clearance, its travel over rest + ramp +
+//    hold, and a wheel diameter plus two grains of margin at the far end.
+//  - the wanted spin follows from slip and speed (eq. 8) inside the experiment.
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
+#include "study/yaml_doc.hpp"
 #include "terra/soil_bed.hpp"
 #include "terra/wheel.hpp"
 #include "terra/wheel_test.hpp"
@@ -36,5 +52,23 @@ struct SceneFile {
 
 // Throws YamlError (file:line:column: message) for anything it cannot accept.
 SceneFile load_scene_file(const std::filesystem::path& path);
+SceneFile load_scene(const YamlNode& root);
+
+// Every field that changes the run's physics, as "section.key" and its exact text
+// (doubles printed with 17 digits), in a fixed order. Outputs are not in it.
+std::vector<std::pair<std::string, std::string>> physics_fields(const SceneFile& s);
+// "key=value" lines of physics_fields: what the run id hashes (print it to see why two ids differ).
+std::string run_key_text(const SceneFile& s);
+std::string run_id(const SceneFile& s);  // 16 hex digits
+// The physics fields as one canonical JSON object (keys in physics_fields order).
+std::string spec_json(const SceneFile& s);
+// A complete scene file with every value resolved: loading it gives the same run id.
+std::string resolved_scene_yaml(const SceneFile& s);
+
+// "bed.amplitude" names a scene value (the keys study presets and matrices may set).
+bool is_scene_key(std::string_view path);
+
+// FNV-1a 64 of the text, as 16 hex digits (run ids).
+std::string hash_hex(std::string_view text);
 
 }  // namespace campaign

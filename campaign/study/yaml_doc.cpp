@@ -36,6 +36,15 @@ YamlNode::YamlNode(YAML::Node node, std::shared_ptr<const std::string> file, std
                    YAML::Mark mark)
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)), mark_(mark) {}
 
+YamlNode& YamlNode::operator=(const YamlNode& other) {
+  if (this == &other) return *this;
+  node_.reset(other.node_);
+  file_ = other.file_;
+  path_ = other.path_;
+  mark_ = other.mark_;
+  return *this;
+}
+
 void YamlNode::fail(const std::string& message) const { throw located(*file_, mark_, message); }
 
 std::string YamlNode::describe_path() const {
@@ -120,7 +129,7 @@ std::vector<std::pair<std::string, YamlNode>> YamlNode::entries() const {
   return result;
 }
 
-void YamlNode::check_keys(std::initializer_list<std::string_view> allowed) const {
+void YamlNode::check_keys(std::span<const std::string_view> allowed) const {
   if (!node_.IsMap()) fail_conversion("a map");
   std::vector<std::pair<std::string, YAML::Mark>> seen;
   for (const auto& entry : node_) {

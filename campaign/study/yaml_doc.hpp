@@ -10,6 +10,7 @@
 #include <initializer_list>
 #include <memory>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -52,6 +53,10 @@ class YamlNode {
  public:
   YamlNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string path,
            YAML::Mark mark);
+  YamlNode(const YamlNode&) = default;
+  // YAML::Node's own assignment writes through to the node it refers to (it would
+  // change the document); a view must rebind instead.
+  YamlNode& operator=(const YamlNode& other);
 
   [[nodiscard]] const std::string& file() const { return *file_; }
   // Dotted key path from the document root, e.g. "presets.smoke.slip[2]"; "" for the root.
@@ -87,7 +92,10 @@ class YamlNode {
 
   // Throws at the first key not in `allowed` (naming it and the allowed ones),
   // and at a duplicated key (which yaml-cpp otherwise accepts silently).
-  void check_keys(std::initializer_list<std::string_view> allowed) const;
+  void check_keys(std::span<const std::string_view> allowed) const;
+  void check_keys(std::initializer_list<std::string_view> allowed) const {
+    check_keys(std::span<const std::string_view>(allowed.begin(), allowed.size()));
+  }
 
   // Map entries in document order, and sequence items.
   [[nodiscard]] std::vector<std::pair<std::string, YamlNode>> entries() const;

@@ -53,7 +53,8 @@ std::pair<double, double> averaging_window(const WheelTestParams& p, const Terra
          << "window " << p.window << " s and hold " << p.hold_time << " s give " << periods;
       throw std::invalid_argument(os.str());
     }
-    length = periods * period_time;
+    // min_periods 0 (smoke runs shorter than a period): the plain window
+    if (periods > 0) length = periods * period_time;
   }
   return {end - length, end};
 }

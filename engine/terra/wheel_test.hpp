@@ -62,7 +62,8 @@ struct WheelTestParams {
   double start_x = -1.0;        // wheel centre x; < 0: atop one end (digging: the centre)
   double drop_gap = 0.002;      // m between the lowest grouser and the surface at start
   // averaging window: the last `window` seconds; for a rough profile rounded down
-  // to a whole number of periods (at least `min_periods`) at the forward speed
+  // to a whole number of periods (at least `min_periods`) at the forward speed;
+  // with min_periods 0 and less than one period, the window as given
   double window = 5.0;
   int min_periods = 2;
   double sample_interval = 1e-3;  // s between recorded samples

@@ -8,3 +8,9 @@ target_compile_definitions(test_cli_app PRIVATE
   CAMPAIGN_EXE="$<TARGET_FILE:campaign>"
   PROJECT_VERSION_FROM_CMAKE="${PROJECT_VERSION}")
 wheelsoil_add_test(test_run_one LABEL campaign SOURCES test_run_one.cpp LIBS campaign_core)
+wheelsoil_add_test(test_study LABEL campaign SOURCES test_study.cpp LIBS campaign_core)
+wheelsoil_add_test(test_campaign_store LABEL campaign SOURCES test_campaign_store.cpp LIBS campaign_core)
+# Runs the real executable as a subprocess (workers are processes too).
+wheelsoil_add_test(test_campaign_run LABEL campaign SOURCES test_campaign_run.cpp LIBS campaign_core)
+add_dependencies(test_campaign_run campaign)
+target_compile_definitions(test_campaign_run PRIVATE CAMPAIGN_EXE="$<TARGET_FILE:campaign>")

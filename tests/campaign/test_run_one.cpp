@@ -5,30 +5,15 @@
 #include <fstream>
 #include <sstream>
 
-#include "cli/app.hpp"
+#include "cli_runner.hpp"
 
 using Catch::Matchers::Contains;
 
 namespace {
 
-std::string write_file(const std::string& name, const std::string& text) {
-  const std::string path = std::string(WHEELSOIL_TEST_TMP) + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
-
-struct Run {
-  int code;
-  std::string out, err;
-};
-Run run(std::vector<std::string> args) {
-  args.insert(args.begin(), "campaign");
-  std::vector<const char*> argv;
-  for (const auto& a : args) argv.push_back(a.c_str());
-  std::ostringstream out, err;
-  const int code = campaign::run_cli(static_cast<int>(argv.size()), argv.data(), out, err);
-  return {code, out.str(), err.str()};
-}
+using test_cli::run;
+using test_cli::write_file;
+using Run = test_cli::Result;
 
 // A shrunk slip drive: coarse grains, a low-resolution wheel, fractions of a second.
 const char* kTinyScene = R"(experiment: slip_drive

@@ -1,0 +1,217 @@
+// campaign export <study> --table percent-change|spread|slip-curve|series: the
+// paper's tables from the database (PAPER.md §7; Figs. 5, 7, 12, 13), as
+// Markdown or CSV.
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <set>
+
+#include "cli/app.hpp"
+#include "cli/commands.hpp"
+#include "report/table.hpp"
+#include "store/campaign_store.hpp"
+#include "terra/time_series.hpp"
+
+namespace campaign {
+
+namespace {
+
+struct ExportOptions {
+  std::string study, preset, table, format = "md", db = kDefaultDatabase, out;
+  double series_interval = 0.1;
+};
+
+std::string num(double v, int digits) { return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : "-"; }
+std::string with_error(double v, double se, int digits) {
+  if (!std::isfinite(v)) return "-";
+  return std::isfinite(se) ? fmt::format("{:.{}f} ± {:.{}f}", v, digits, se, digits) : num(v, digits);
+}
+double column(Statement& row, int c) { return row.column_is_null(c) ? NAN : row.column_double(c); }
+
+// Runs of the study's preset that are not done: what a table lacks.
+std::vector<std::string> missing_runs(SqliteDb& db, const std::string& study, const std::string& preset) {
+  Statement q = db.prepare(
+      "SELECT r.id, m.label, r.status FROM study_runs m JOIN runs r ON r.id = m.run_id "
+      "WHERE m.study = ? AND m.preset = ? AND r.status != 'done' ORDER BY m.position");
+  q.bind(1, study).bind(2, preset);
+  std::vector<std::string> out;
+  for (Statement& row : q.rows())
+    out.push_back(fmt::format("{} ({}, {})", row.column_text(0), row.column_text(1), row.column_text(2)));
+  return out;
+}
+
+// Figs. 12b, 13b: for each slip, amplitude x wavenumber of the change against the flat control.
+void percent_change(SqliteDb& db, const ExportOptions& o, const std::string& study, std::ostream& out) {
+  const TableFormat f = table_format(o.format);
+  Statement q = db.prepare(
+      "SELECT slip, amplitude, wavenumber, drawbar_pull_pct, drawbar_pull_pct_se, torque_pct, torque_pct_se "
+      "FROM percent_change WHERE study = ? AND preset = ? ORDER BY slip, amplitude, wavenumber");
+  q.bind(1, study).bind(2, o.preset);
+  struct Cell {
+    double dp, dp_se, tq, tq_se;
+  };
+  std::map<double, std::map<std::pair<double, double>, Cell>> by_slip;
+  std::set<double> amplitudes, wavenumbers;
+  for (Statement& row : q.rows()) {
+    const double a = column(row, 1), w = column(row, 2);
+    by_slip[column(row, 0)][{a, w}] = {column(row, 3), column(row, 4), column(row, 5), column(row, 6)};
+    amplitudes.insert(a);
+    wavenumbers.insert(w);
+  }
+  const auto cell = [](double v, double se) {
+    if (!std::isfinite(v)) return std::string("-");
+    // ~: the change is within two standard errors of zero (not distinguishable)
+    const bool unclear = !std::isfinite(se) || std::abs(v) < 2 * se;
+    return fmt::format("{:+.1f} ± {:.1f}{}", v, se, unclear ? " ~" : "");
+  };
+  for (const auto& [slip, cells] : by_slip)
+    for (const bool torque : {false, true}) {
+      if (f == TableFormat::kMarkdown)
+        fmt::print(out, "\n### slip {:.2f}: mean {} of the rough run against the flat control, %\n\n", slip,
+                   torque ? "driving torque" : "drawbar pull");
+      Table t;
+      t.header.push_back(f == TableFormat::kCsv ? "slip,quantity,amplitude_mm" : "A (mm) \\ ω_p");
+      if (f == TableFormat::kCsv) t.header = {"slip", "quantity", "amplitude_mm"};
+      for (double w : wavenumbers)
+        t.header.push_back(f == TableFormat::kCsv ? fmt::format("{:g}", w)
+                                                  : fmt::format("{:g} \"cycles/m\" ({:g} rad/m)", w, w));
+      for (double a : amplitudes) {
+        std::vector<std::string> row;
+        if (f == TableFormat::kCsv) row = {num(slip, 3), torque ? "torque" : "drawbar_pull"};
+        row.push_back(fmt::format("{:g}", a * 1e3));
+        for (double w : wavenumbers) {
+          const auto it = cells.find({a, w});
+          if (it == cells.end()) row.push_back("-");
+          else if (f == TableFormat::kCsv)
+            row.push_back(fmt::format("{:.6g}±{:.3g}", torque ? it->second.tq : it->second.dp,
+                                      torque ? it->second.tq_se : it->second.dp_se));
+          else row.push_back(torque ? cell(it->second.tq, it->second.tq_se) : cell(it->second.dp, it->second.dp_se));
+        }
+        t.rows.push_back(std::move(row));
+      }
+      t.print(out, f);
+    }
+  if (f == TableFormat::kMarkdown)
+    fmt::print(out, "\nChange = 100 (rough − flat) / |flat| ± its standard error (batch means of both runs, "
+                    "propagated); ~ marks a change within two standard errors of zero. The paper labels ω_p "
+                    "\"cycles/m\"; the values are angular wavenumbers in rad/m (PAPER.md §6).\n");
+}
+
+// Figs. 12a, 13a: min, quartiles and max per profile and slip.
+void spread(SqliteDb& db, const ExportOptions& o, const std::string& study, std::ostream& out) {
+  Statement q = db.prepare(
+      "SELECT slip, amplitude, wavenumber, quantity, min, p25, median, p75, max FROM spreads "
+      "WHERE study = ? AND preset = ? ORDER BY slip, quantity, amplitude, wavenumber");
+  q.bind(1, study).bind(2, o.preset);
+  Table t{{"slip", "quantity", "A (mm)", "ω_p (rad/m)", "min", "p25", "median", "p75", "max"}, {}};
+  for (Statement& row : q.rows())
+    t.rows.push_back({num(column(row, 0), 3), row.column_text(3), fmt::format("{:g}", column(row, 1) * 1e3),
+                      fmt::format("{:g}", column(row, 2)), num(column(row, 4), 3), num(column(row, 5), 3),
+                      num(column(row, 6), 3), num(column(row, 7), 3), num(column(row, 8), 3)});
+  t.print(out, table_format(o.format));
+}
+
+// Fig. 5: slip against drawbar pull, torque and sinkage.
+void slip_curve(SqliteDb& db, const ExportOptions& o, const std::string& study, std::ostream& out) {
+  Statement q = db.prepare(
+      "SELECT slip, held_slip, drawbar_pull, drawbar_pull_se, torque, torque_se, sinkage, sinkage_se, run_id "
+      "FROM run_results WHERE study = ? AND preset = ? AND status = 'done' ORDER BY slip");
+  q.bind(1, study).bind(2, o.preset);
+  Table t{{"slip", "held slip", "drawbar pull (N)", "torque (N m)", "sinkage (mm)", "run"}, {}};
+  for (Statement& row : q.rows())
+    t.rows.push_back({num(column(row, 0), 3), num(column(row, 1), 4), with_error(column(row, 2), column(row, 3), 2),
+                      with_error(column(row, 4), column(row, 5), 3),
+                      with_error(1e3 * column(row, 6), 1e3 * column(row, 7), 2), row.column_text(8)});
+  t.print(out, table_format(o.format));
+}
+
+// Fig. 7: time, torque and sinkage of each run, as means over intervals of the series.
+void series(SqliteDb& db, const ExportOptions& o, const std::string& study, std::ostream& out) {
+  Statement q = db.prepare(
+      "SELECT r.id, r.series_file FROM study_runs m JOIN runs r ON r.id = m.run_id "
+      "WHERE m.study = ? AND m.preset = ? AND r.status = 'done' ORDER BY m.position");
+  q.bind(1, study).bind(2, o.preset);
+  Table t{{"run", "time (s)", "torque (N m)", "sinkage (mm)"}, {}};
+  for (Statement& row : q.rows()) {
+    const std::string file = row.column_text(1);
+    if (file.empty() || !std::filesystem::exists(file))
+      throw std::runtime_error("run " + row.column_text(0) + " has no time series file (" + file + ")");
+    const terra::TimeSeries s = terra::read_time_series(file);
+    const auto& time = s.column("time");
+    const auto& torque = s.column("torque");
+    const auto& sinkage = s.column("sinkage");
+    double t0 = 0, sum_t = 0, sum_s = 0;
+    int n = 0;
+    for (size_t k = 0; k < time.size(); ++k) {
+      sum_t += torque[k];
+      sum_s += sinkage[k];
+      ++n;
+      if (time[k] >= t0 + o.series_interval - 1e-12 || k + 1 == time.size()) {
+        t.rows.push_back({row.column_text(0), num(time[k], 3), num(sum_t / n, 4), num(1e3 * sum_s / n, 3)});
+        t0 = time[k];
+        sum_t = sum_s = 0;
+        n = 0;
+      }
+    }
+  }
+  t.print(out, table_format(o.format));
+}
+
+int export_table(ExportOptions o, const CliStreams& io) {
+  if (!std::filesystem::exists(o.db)) {
+    fmt::print(io.err, "campaign export: no database {} (pass --db)\n", o.db);
+    return 2;
+  }
+  std::string name = o.study;
+  if (std::filesystem::is_regular_file(o.study)) {
+    const std::optional<Study> s = load_study_or_report("export", o.study, o.preset, io.err);
+    if (!s) return 2;
+    name = s->name;
+    o.preset = s->preset;
+  } else if (o.preset.empty()) {
+    o.preset = "default";
+  }
+  try {
+    table_format(o.format);
+    SqliteDb db = SqliteDb::open(o.db, OpenMode::ReadOnly);
+    std::ofstream file;
+    if (!o.out.empty()) file.open(o.out);
+    std::ostream& out = o.out.empty() ? io.out : file;
+    if (o.table == "percent-change") percent_change(db, o, name, out);
+    else if (o.table == "spread") spread(db, o, name, out);
+    else if (o.table == "slip-curve") slip_curve(db, o, name, out);
+    else series(db, o, name, out);
+    const auto missing = missing_runs(db, name, o.preset);
+    if (!missing.empty())
+      fmt::print(io.err, "campaign export: {} run(s) of {} preset {} are not done, their cells are '-': {}\n",
+                 missing.size(), name, o.preset, fmt::join(missing, "; "));
+  } catch (const std::exception& e) {
+    fmt::print(io.err, "campaign export: {}\n", e.what());
+    return 2;
+  }
+  return 0;
+}
+
+}  // namespace
+
+Subcommand add_export_command(CLI::App& parent, const CliStreams& streams) {
+  CLI::App* cmd = parent.add_subcommand("export", "Export the paper's tables for a study from the database");
+  auto o = std::make_shared<ExportOptions>();
+  cmd->add_option("study", o->study, "study file or name")->required();
+  cmd->add_option("--table", o->table, "percent-change, spread, slip-curve or series")
+      ->required()->check(CLI::IsMember({"percent-change", "spread", "slip-curve", "series"}));
+  cmd->add_option("--preset", o->preset, "preset (default: the study's default_preset)");
+  cmd->add_option("--format", o->format, "md or csv")->check(CLI::IsMember({"md", "csv", "text"}))
+      ->capture_default_str();
+  cmd->add_option("--out", o->out, "write to this file instead of standard output");
+  cmd->add_option("--series-interval", o->series_interval, "seconds per row of --table series")
+      ->capture_default_str();
+  add_store_options(*cmd, o->db);
+  return {cmd, [o, &streams]() { return export_table(*o, streams); }};
+}
+
+}  // namespace campaign

@@ -1,0 +1,66 @@
+// campaign run <study.yaml> [--preset P] [-j N]: the study's runs on a local pool
+// of worker processes, recorded in the database; running it again resumes.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+#include <memory>
+
+#include "cli/app.hpp"
+#include "cli/commands.hpp"
+#include "run/coordinator.hpp"
+#include "store/campaign_store.hpp"
+
+namespace campaign {
+
+namespace {
+
+struct RunOptions {
+  std::string study, preset;
+  CampaignOptions campaign;
+  std::string db = kDefaultDatabase, work_dir = ".campaign";
+};
+
+int run(RunOptions& o, const CliStreams& io) {
+  const std::optional<Study> study = load_study_or_report("run", o.study, o.preset, io.err);
+  if (!study) return 2;
+  o.campaign.db = o.db;
+  o.campaign.work_dir = o.work_dir;
+  return run_campaign(*study, o.campaign, io.out, io.err);
+}
+
+}  // namespace
+
+std::optional<Study> load_study_or_report(const std::string& command, const std::string& file,
+                                          const std::string& preset, std::ostream& err) {
+  try {
+    return load_study(file, preset.empty() ? std::nullopt : std::optional<std::string>(preset));
+  } catch (const YamlError& e) {
+    fmt::print(err, "campaign {}: {}\n", command, e.what());
+    return std::nullopt;
+  }
+}
+
+void add_store_options(CLI::App& cmd, std::string& db) {
+  cmd.add_option("--db", db, "the campaign database (SQLite)")->capture_default_str();
+}
+
+Subcommand add_run_command(CLI::App& parent, const CliStreams& streams) {
+  CLI::App* cmd = parent.add_subcommand(
+      "run", "Run a study's runs on a local process pool; rerun to resume (done runs are skipped)");
+  auto o = std::make_shared<RunOptions>();
+  cmd->add_option("study", o->study, "study file (YAML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--preset", o->preset, "preset to run (default: the study's default_preset)");
+  cmd->add_option("-j,--jobs", o->campaign.jobs, "worker processes (default: cores / threads)");
+  cmd->add_option("-t,--threads", o->campaign.threads, "OpenMP threads per worker (default: cores / jobs)");
+  add_store_options(*cmd, o->db);
+  cmd->add_option("--work-dir", o->work_dir, "folder for beds, run logs, series and checkpoints")
+      ->capture_default_str();
+  cmd->add_flag("--retry-failed", o->campaign.retry_failed, "run the failed runs again");
+  cmd->add_option("--timeout", o->campaign.timeout, "wall seconds a run attempt may take (0: no limit)");
+  cmd->add_option("--checkpoint-interval", o->campaign.checkpoint_interval,
+                  "wall seconds between a run's checkpoints")->capture_default_str();
+  cmd->add_flag("--quiet-progress", o->campaign.force_quiet, "log lines instead of a live progress line");
+  return {cmd, [o, &streams]() { return run(*o, streams); }};
+}
+
+}  // namespace campaign

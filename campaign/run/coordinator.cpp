@@ -1,0 +1,362 @@
+#include "run/coordinator.hpp"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <set>
+#include <thread>
+#include <vector>
+
+#include "run/outcome.hpp"
+#include "run/run_scene.hpp"
+#include "store/campaign_store.hpp"
+#include "terra/bed_file.hpp"
+
+namespace campaign {
+
+namespace {
+
+std::atomic<int> g_signal{0};
+extern "C" void on_coordinator_signal(int sig) { g_signal.store(sig); }
+
+double now() {
+  using namespace std::chrono;
+  return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+// A worker process: its pipe, its log, and what it last said about its progress.
+struct Child {
+  pid_t pid = -1;
+  int fd = -1;
+  bool is_bed = false;
+  size_t run = 0;  // index into the study's runs (the bed job: a run that needs the bed)
+  double started = 0.0, sim_time = 0.0, total_time = 0.0;
+  bool timed_out = false;
+  std::ofstream log;
+  std::string partial;
+};
+
+double scheduled_time(const SceneFile& s) { return s.drive.rest_time + s.drive.ramp_time + s.drive.hold_time; }
+
+class Coordinator {
+ public:
+  Coordinator(const Study& study, const CampaignOptions& o, std::ostream& out, std::ostream& err)
+      : study_(study), o_(o), out_(out), err_(err), store_(CampaignStore::open(o.db)) {
+    const int cores = std::max(1u, std::thread::hardware_concurrency());
+    jobs_ = o.jobs > 0 ? o.jobs : std::max(1, cores / std::max(1, o.threads));
+    threads_ = o.threads > 0 ? o.threads : std::max(1, cores / jobs_);
+    if (jobs_ * threads_ > cores)
+      fmt::print(err_, "campaign: warning: {} workers x {} threads exceed the {} cores; OpenMP's spinning "
+                       "barriers make oversubscribed runs many times slower\n", jobs_, threads_, cores);
+    tty_ = o.force_tty || (!o.force_quiet && isatty(STDOUT_FILENO));
+    exe_ = o.executable.empty() ? std::filesystem::read_symlink("/proc/self/exe") : o.executable;
+  }
+
+  int run() {
+    std::signal(SIGINT, on_coordinator_signal);
+    std::signal(SIGTERM, on_coordinator_signal);
+    g_signal.store(0);
+    prepare();
+    fmt::print(out_, "study {} (preset {}): {} runs: {} done, {} to run on {} worker(s) x {} thread(s); "
+                     "database {}\n",
+               study_.name, study_.preset, study_.runs.size(), done_, queue_.size(), jobs_, threads_,
+               o_.db.string());
+    last_status_ = now();
+    while (!queue_.empty() || !children_.empty()) {
+      if (g_signal.load() && !stopping_) stop_all();
+      if (!stopping_) start_jobs();
+      if (children_.empty()) break;  // nothing runnable (a failed bed left its runs)
+      pump(500);
+      reap();
+      show_progress();
+    }
+    if (tty_) fmt::print(out_, "\n");
+    fmt::print(out_, "study {} (preset {}): {} done, {} failed, {} interrupted, {} not run\n", study_.name,
+               study_.preset, done_, failed_, interrupted_, queue_.size());
+    if (stopping_) return 130;
+    return failed_ > 0 || !queue_.empty() ? 1 : 0;
+  }
+
+ private:
+  // Registers the study, ingests outcomes that finished after an earlier
+  // coordinator died, and queues what is left.
+  void prepare() {
+    const std::vector<RunStatus> statuses = store_.register_study(study_);
+    std::filesystem::create_directories(beds_dir());
+    for (size_t i = 0; i < study_.runs.size(); ++i) {
+      const StudyRun& r = study_.runs[i];
+      std::string status = statuses[i].status;
+      const std::filesystem::path outcome = run_dir(o_, r.id) / "outcome.yaml";
+      if (status != "done" && std::filesystem::exists(outcome)) {
+        const RunOutcome got = read_outcome(outcome);
+        if (got.status == "done") {
+          store_.record_outcome(r.id, got, threads_);
+          status = "done";
+        }
+      }
+      if (status == "done") ++done_;
+      else if (status == "failed" && !o_.retry_failed) ++failed_;
+      else queue_.push_back(i);
+    }
+  }
+
+  std::filesystem::path beds_dir() const { return o_.work_dir / "beds"; }
+  bool bed_ready(const SceneFile& s) const { return std::filesystem::exists(bed_path(beds_dir(), s)); }
+
+  void start_jobs() {
+    for (auto it = queue_.begin(); it != queue_.end() && static_cast<int>(children_.size()) < jobs_;) {
+      const StudyRun& r = study_.runs[*it];
+      if (bed_ready(r.scene)) {
+        spawn(*it, false);
+        it = queue_.erase(it);
+        continue;
+      }
+      if (!building_.count(r.bed_key) && !failed_beds_.count(r.bed_key)) {
+        building_.insert(r.bed_key);
+        spawn(*it, true);
+      }
+      ++it;
+    }
+  }
+
+  void spawn(size_t index, bool is_bed) {
+    const StudyRun& r = study_.runs[index];
+    const std::filesystem::path dir = is_bed ? beds_dir() : run_dir(o_, r.id);
+    std::filesystem::create_directories(dir);
+    const std::filesystem::path scene = (is_bed ? dir / (r.bed_key + ".scene.yaml") : dir / "scene.yaml");
+    std::ofstream(scene) << resolved_scene_yaml(r.scene);
+    std::vector<std::string> args = {exe_.string(), "worker", is_bed ? "bed" : "run", scene.string(),
+                                     "--bed-cache", beds_dir().string(), "-j", std::to_string(threads_)};
+    if (!is_bed) {
+      for (const std::string& a : {std::string("--run-dir"), dir.string(), std::string("--id"), r.id,
+                                   std::string("--checkpoint-interval"), fmt::format("{}", o_.checkpoint_interval)})
+        args.push_back(a);
+      store_.mark_running(r.id, threads_);
+    }
+    int fds[2];
+    if (pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error("pipe failed");
+    const pid_t parent = getpid();
+    const pid_t pid = fork();
+    if (pid < 0) throw std::runtime_error("fork failed");
+    if (pid == 0) {
+      // the worker: its output to the pipe; it stops (and checkpoints) if the coordinator dies
+      dup2(fds[1], STDOUT_FILENO);
+      dup2(fds[1], STDERR_FILENO);
+      prctl(PR_SET_PDEATHSIG, SIGTERM);
+      if (getppid() != parent) _exit(1);
+      setenv("OMP_NUM_THREADS", std::to_string(threads_).c_str(), 1);
+      std::vector<char*> argv;
+      for (std::string& a : args) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      execv(argv[0], argv.data());
+      _exit(127);
+    }
+    close(fds[1]);
+    Child c;
+    c.pid = pid;
+    c.fd = fds[0];
+    c.is_bed = is_bed;
+    c.run = index;
+    c.started = now();
+    c.total_time = scheduled_time(r.scene);
+    c.log.open(is_bed ? dir / (r.bed_key + ".log") : dir / "log.txt", std::ios::app);
+    event(is_bed ? fmt::format("bed {}: building for run {}", r.bed_key, r.id)
+                 : fmt::format("run {} started: {}", r.id, r.label));
+    children_.push_back(std::move(c));
+  }
+
+  // Reads what the workers wrote (waits up to timeout_ms for any of them).
+  void pump(int timeout_ms) {
+    std::vector<pollfd> fds;
+    for (const Child& c : children_) fds.push_back({c.fd, POLLIN, 0});
+    if (poll(fds.data(), fds.size(), timeout_ms) <= 0) return;
+    for (size_t k = 0; k < fds.size(); ++k) {
+      if (!(fds[k].revents & (POLLIN | POLLHUP))) continue;
+      char buf[4096];
+      const ssize_t n = read(children_[k].fd, buf, sizeof buf);
+      if (n <= 0) continue;
+      Child& c = children_[k];
+      c.log.write(buf, n);
+      c.log.flush();
+      c.partial.append(buf, n);
+      for (size_t nl; (nl = c.partial.find('\n')) != std::string::npos;) {
+        const std::string line = c.partial.substr(0, nl);
+        c.partial.erase(0, nl + 1);
+        double t = 0, total = 0;
+        if (std::sscanf(line.c_str(), "progress %lf %lf", &t, &total) == 2) c.sim_time = t;
+      }
+    }
+  }
+
+  void reap() {
+    for (auto it = children_.begin(); it != children_.end();) {
+      Child& c = *it;
+      if (o_.timeout > 0 && !c.is_bed && !c.timed_out && now() - c.started > o_.timeout) {
+        kill(c.pid, SIGKILL);
+        c.timed_out = true;
+      }
+      int wstatus = 0;
+      if (waitpid(c.pid, &wstatus, WNOHANG) != c.pid) {
+        ++it;
+        continue;
+      }
+      pump_rest(c);
+      close(c.fd);
+      finish(c, wstatus);
+      it = children_.erase(it);
+    }
+  }
+
+  void pump_rest(Child& c) {
+    char buf[4096];
+    ssize_t n;
+    while ((n = read(c.fd, buf, sizeof buf)) > 0) c.log.write(buf, n);
+  }
+
+  void finish(Child& c, int wstatus) {
+    const StudyRun& r = study_.runs[c.run];
+    const std::string how = WIFSIGNALED(wstatus) ? fmt::format("was killed by signal {}", WTERMSIG(wstatus))
+                                                 : fmt::format("exited with code {}", WEXITSTATUS(wstatus));
+    if (c.is_bed) {
+      building_.erase(r.bed_key);
+      if (bed_ready(r.scene)) {
+        const terra::LoadedBed bed = terra::load_bed(bed_path(beds_dir(), r.scene).string());
+        store_.record_bed(r.bed_key, bed.key_text, bed_path(beds_dir(), r.scene).string(), bed.bed.figures);
+        event(fmt::format("bed {}: built, {} spheres in {:.0f} s", r.bed_key, bed.bed.figures.particles,
+                          now() - c.started));
+      } else if (!stopping_) {
+        // every run that needs this bed fails with the reason; the others go on
+        failed_beds_.insert(r.bed_key);
+        const std::string reason = fmt::format("the bed build {} (log: {})", how,
+                                               (beds_dir() / (r.bed_key + ".log")).string());
+        for (auto q = queue_.begin(); q != queue_.end();) {
+          if (study_.runs[*q].bed_key != r.bed_key) {
+            ++q;
+            continue;
+          }
+          store_.record_failure(study_.runs[*q].id, "failed", reason);
+          ++failed_;
+          q = queue_.erase(q);
+        }
+        event(fmt::format("bed {}: FAILED: {}", r.bed_key, reason));
+      }
+      return;
+    }
+    const std::filesystem::path outcome_file = run_dir(o_, r.id) / "outcome.yaml";
+    const std::string log = (run_dir(o_, r.id) / "log.txt").string();
+    std::optional<RunOutcome> outcome;
+    if (!c.timed_out && std::filesystem::exists(outcome_file)) outcome = read_outcome(outcome_file);
+    if (outcome && (outcome->status == "done" || outcome->status == "failed")) {
+      store_.record_outcome(r.id, *outcome, threads_);
+      if (outcome->status == "done") {
+        ++done_;
+        done_sim_ += outcome->simulated_time;
+        done_wall_ += now() - c.started;
+        event(fmt::format("run {} done in {:.0f} s{}", r.id, now() - c.started,
+                          outcome->resumed_from_step ? fmt::format(" (resumed at step {})", outcome->resumed_from_step)
+                                                     : ""));
+      } else {
+        ++failed_;
+        event(fmt::format("run {} FAILED: {} (log: {})", r.id, outcome->error, log));
+      }
+    } else if (outcome && outcome->status == "interrupted") {
+      store_.record_failure(r.id, "interrupted", outcome->error);
+      ++interrupted_;
+      queue_.push_back(c.run);  // resumed by the next `campaign run`
+      event(fmt::format("run {} interrupted at t = {:.3f} s; checkpoint kept", r.id, c.sim_time));
+    } else {
+      const std::string reason =
+          c.timed_out ? fmt::format("timeout: stopped after {:.0f} s (--timeout {})", now() - c.started, o_.timeout)
+                      : fmt::format("the worker {} without an outcome (log: {})", how, log);
+      store_.record_failure(r.id, "failed", reason);
+      ++failed_;
+      event(fmt::format("run {} FAILED: {}", r.id, reason));
+    }
+  }
+
+  void stop_all() {
+    stopping_ = true;
+    event(fmt::format("signal {}: stopping; the running runs write checkpoints", g_signal.load()));
+    for (const Child& c : children_) kill(c.pid, SIGTERM);
+    // the queue stays as it is: `campaign run` again resumes it
+  }
+
+  void event(const std::string& line) {
+    if (tty_) fmt::print(out_, "\r\033[K");
+    fmt::print(out_, "{}\n", line);
+    out_.flush();
+  }
+
+  // "done 12 | running 2 | failed 0 | left 49 | a1b2 3.2/8.5 s | ETA 34 min"
+  void show_progress() {
+    const double t = now();
+    if (!tty_ && t - last_status_ < 60) return;
+    if (tty_ && t - last_status_ < 1) return;
+    last_status_ = t;
+    int running = 0;
+    std::string each;
+    double running_left = 0, rate_sum = 0;
+    int rates = 0;
+    for (const Child& c : children_) {
+      if (c.is_bed) {
+        each += fmt::format(" | bed {}", study_.runs[c.run].bed_key.substr(0, 6));
+        continue;
+      }
+      ++running;
+      each += fmt::format(" | {} {:.2f}/{:.2f} s", study_.runs[c.run].id.substr(0, 6), c.sim_time, c.total_time);
+      running_left += c.total_time - c.sim_time;
+      if (c.sim_time > 0) {
+        rate_sum += (t - c.started) / c.sim_time;
+        ++rates;
+      }
+    }
+    // wall seconds per simulated second: from finished runs, else from the running ones
+    const double rate = done_sim_ > 0 ? done_wall_ / done_sim_ : rates ? rate_sum / rates : 0.0;
+    double left = running_left;
+    for (size_t i : queue_) left += scheduled_time(study_.runs[i].scene);
+    const std::string eta = rate > 0 ? fmt::format(" | ETA {:.0f} min", left * rate / jobs_ / 60) : "";
+    const std::string line = fmt::format("done {} | running {} | failed {} | left {}{}{}", done_, running, failed_,
+                                         queue_.size(), each, eta);
+    if (tty_) fmt::print(out_, "\r\033[K{}", line.substr(0, 160));
+    else fmt::print(out_, "{}\n", line);
+    out_.flush();
+  }
+
+  const Study& study_;
+  const CampaignOptions& o_;
+  std::ostream& out_;
+  std::ostream& err_;
+  CampaignStore store_;
+  int jobs_ = 1, threads_ = 1;
+  bool tty_ = false, stopping_ = false;
+  std::filesystem::path exe_;
+  std::vector<size_t> queue_;
+  std::vector<Child> children_;
+  std::set<std::string> building_, failed_beds_;
+  int done_ = 0, failed_ = 0, interrupted_ = 0;
+  double done_sim_ = 0, done_wall_ = 0, last_status_ = 0;
+};
+
+}  // namespace
+
+std::filesystem::path run_dir(const CampaignOptions& o, const std::string& run_id) {
+  return o.work_dir / "runs" / run_id;
+}
+
+int run_campaign(const Study& study, const CampaignOptions& options, std::ostream& out, std::ostream& err) {
+  Coordinator c(study, options, out, err);
+  return c.run();
+}
+
+}  // namespace campaign

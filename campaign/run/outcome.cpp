@@ -1,0 +1,109 @@
+#include "run/outcome.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+namespace campaign {
+
+RunOutcome outcome_of(const terra::WheelTestResult& r, const terra::WheelTestParams& p) {
+  RunOutcome o;
+  o.status = r.completed && r.tracking_ok ? "done" : "failed";
+  if (!r.completed) o.error = "stopped at t = " + std::to_string(r.simulated_time) + " s: " + r.status.message;
+  else if (!r.tracking_ok) o.error = "controllers did not hold the drive: " + r.tracking_message;
+  o.effects = r.effects;
+  o.soil_particles = r.soil_particles;
+  o.wheel_members = r.wheel_members;
+  o.escaped_grains = r.escaped_grains;
+  o.simulated_time = r.simulated_time;
+  o.wall_seconds = r.wall_seconds;
+  o.window_start = r.window_start;
+  o.window_end = r.window_end;
+  o.tracking_ok = r.tracking_ok;
+  o.tracking_message = r.tracking_message;
+  for (const auto& [name, st] : r.stats) {
+    auto& m = o.metrics[name];
+    m = {{"mean", st.mean}, {"std_error", st.std_error}, {"stddev", st.stddev}, {"min", st.min},
+         {"p05", st.p05},   {"p25", st.p25},             {"p50", st.p50},       {"p75", st.p75},
+         {"p95", st.p95},   {"max", st.max},             {"samples", static_cast<double>(st.samples)}};
+  }
+  for (const auto& [name, values] : r.at_times)
+    for (size_t k = 0; k < values.size() && k < p.report_times.size(); ++k) {
+      char key[48];
+      std::snprintf(key, sizeof key, "at %.6g s", p.report_times[k]);
+      o.metrics[name][key] = values[k];
+    }
+  return o;
+}
+
+void write_outcome(const std::filesystem::path& path, const RunOutcome& o) {
+  YAML::Emitter e;
+  e.SetDoublePrecision(17);
+  e << YAML::BeginMap;
+  e << YAML::Key << "status" << YAML::Value << o.status;
+  e << YAML::Key << "error" << YAML::Value << o.error;
+  e << YAML::Key << "effects" << YAML::Value << o.effects;
+  e << YAML::Key << "soil_particles" << YAML::Value << o.soil_particles;
+  e << YAML::Key << "wheel_members" << YAML::Value << o.wheel_members;
+  e << YAML::Key << "escaped_grains" << YAML::Value << o.escaped_grains;
+  e << YAML::Key << "simulated_time" << YAML::Value << o.simulated_time;
+  e << YAML::Key << "wall_seconds" << YAML::Value << o.wall_seconds;
+  e << YAML::Key << "window_start" << YAML::Value << o.window_start;
+  e << YAML::Key << "window_end" << YAML::Value << o.window_end;
+  e << YAML::Key << "tracking_ok" << YAML::Value << o.tracking_ok;
+  e << YAML::Key << "tracking_message" << YAML::Value << o.tracking_message;
+  e << YAML::Key << "resumed_from_step" << YAML::Value << o.resumed_from_step;
+  e << YAML::Key << "series_file" << YAML::Value << o.series_file;
+  e << YAML::Key << "metrics" << YAML::Value << YAML::BeginMap;
+  for (const auto& [q, stats] : o.metrics) {
+    e << YAML::Key << q << YAML::Value << YAML::BeginMap;
+    // NaN (e.g. no standard error from too few samples) is written as null
+    for (const auto& [name, v] : stats) {
+      e << YAML::Key << name << YAML::Value;
+      if (std::isfinite(v)) e << v;
+      else e << YAML::Null;
+    }
+    e << YAML::EndMap;
+  }
+  e << YAML::EndMap << YAML::EndMap;
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream f(tmp);
+    f << e.c_str() << "\n";
+    if (!f) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+RunOutcome read_outcome(const std::filesystem::path& path) {
+  if (!std::filesystem::exists(path)) throw std::runtime_error(path.string() + ": no outcome file");
+  try {
+    const YAML::Node n = YAML::LoadFile(path.string());
+    RunOutcome o;
+    o.status = n["status"].as<std::string>();
+    o.error = n["error"].as<std::string>("");
+    o.effects = n["effects"].as<std::string>("");
+    o.soil_particles = n["soil_particles"].as<int>(0);
+    o.wheel_members = n["wheel_members"].as<int>(0);
+    o.escaped_grains = n["escaped_grains"].as<int>(0);
+    o.simulated_time = n["simulated_time"].as<double>(0);
+    o.wall_seconds = n["wall_seconds"].as<double>(0);
+    o.window_start = n["window_start"].as<double>(0);
+    o.window_end = n["window_end"].as<double>(0);
+    o.tracking_ok = n["tracking_ok"].as<bool>(false);
+    o.tracking_message = n["tracking_message"].as<std::string>("");
+    o.resumed_from_step = n["resumed_from_step"].as<std::int64_t>(0);
+    o.series_file = n["series_file"].as<std::string>("");
+    for (const auto& q : n["metrics"])
+      for (const auto& st : q.second)
+        o.metrics[q.first.as<std::string>()][st.first.as<std::string>()] =
+            st.second.IsNull() ? NAN : st.second.as<double>();
+    return o;
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(path.string() + ": malformed outcome file: " + e.what());
+  }
+}
+
+}  // namespace campaign

@@ -1,0 +1,81 @@
+#include "run/run_scene.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <stdexcept>
+
+#include "terra/bed_file.hpp"
+
+namespace campaign {
+
+namespace {
+
+// An exclusive flock held for the object's lifetime.
+class FileLock {
+ public:
+  explicit FileLock(const std::filesystem::path& path) {
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw std::runtime_error("cannot open lock file " + path.string());
+    while (::flock(fd_, LOCK_EX) != 0)
+      if (errno != EINTR) throw std::runtime_error("cannot lock " + path.string());
+  }
+  FileLock(const FileLock&) = delete;
+  FileLock& operator=(const FileLock&) = delete;
+  ~FileLock() { ::close(fd_); }
+
+ private:
+  int fd_ = -1;
+};
+
+}  // namespace
+
+std::filesystem::path bed_path(const std::filesystem::path& cache, const SceneFile& s) {
+  return cache / (terra::bed_key(s.block, s.bed) + ".h5");
+}
+
+terra::SoilBed obtain_bed(const SceneFile& s, const std::filesystem::path& cache, int threads,
+                          const std::function<void(const std::string&)>& log) {
+  const std::string key = terra::bed_key(s.block, s.bed);
+  const std::filesystem::path path = bed_path(cache, s);
+  std::filesystem::create_directories(cache);
+  const FileLock lock(path.string() + ".lock");
+  if (std::filesystem::exists(path)) {
+    terra::LoadedBed loaded = terra::load_bed(path.string());
+    if (loaded.key != key)
+      throw std::runtime_error(path.string() + " holds bed " + loaded.key + ", not " + key);
+    log("bed " + key + ": from the cache " + path.string());
+    return std::move(loaded.bed);
+  }
+  log("bed " + key + ": building (PAPER.md §3: pour, compress at " + std::to_string(s.block.compaction_pressure) +
+      " Pa, relax, tile, carve, freeze)");
+  const terra::SoilBlock block =
+      terra::build_block(s.block, threads, [&log](const std::string& line) { log("  block: " + line); });
+  terra::SoilBed bed = terra::tile_and_carve(block, s.bed, s.block.material, threads);
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  terra::save_bed(tmp.string(), bed, terra::bed_key_text(s.block, s.bed));
+  std::filesystem::rename(tmp, path);
+  return bed;
+}
+
+terra::WheelTestResult run_scene(const SceneFile& s, const terra::SoilBed& bed, const RunSceneOptions& o) {
+  const terra::WheelSpec wheel = terra::make_wheel_spec(s.wheel);
+  std::filesystem::create_directories(o.run_dir);
+  terra::WheelTestOutputs outputs;
+  if (s.write_series) outputs.series = o.run_dir / "series.h5";
+  if (s.snapshot_interval > 0) {
+    outputs.snapshot_dir = o.run_dir / "snapshots";
+    outputs.snapshot_interval = s.snapshot_interval;
+  }
+  if (o.checkpoint_interval > 0) {
+    outputs.checkpoint = o.run_dir / "checkpoint.h5";
+    outputs.checkpoint_fingerprint = o.fingerprint;
+    outputs.checkpoint_interval_wall = o.checkpoint_interval;
+  }
+  outputs.progress = o.progress;
+  outputs.stop_requested = o.stop_requested;
+  return terra::run_wheel_test(bed, wheel, s.drive, o.threads, outputs);
+}
+
+}  // namespace campaign

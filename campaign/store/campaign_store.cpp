@@ -1,0 +1,151 @@
+#include "store/campaign_store.hpp"
+
+#include <unistd.h>
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <dem/version.hpp>
+#include <wheelsoil/version.hpp>
+
+#include "store/schema.hpp"
+
+namespace campaign {
+
+namespace {
+
+double now_seconds() {
+  using namespace std::chrono;
+  return duration<double>(system_clock::now().time_since_epoch()).count();
+}
+
+std::vector<RunStatus> read_statuses(Statement& q) {
+  std::vector<RunStatus> out;
+  for (Statement& row : q.rows())
+    out.push_back({row.column_text(0), row.column_text(1), row.column_text(2), row.column_text(3),
+                   row.column_double(4), static_cast<int>(row.column_int64(5))});
+  return out;
+}
+
+}  // namespace
+
+std::string host_name() {
+  std::array<char, 256> name{};
+  if (gethostname(name.data(), name.size() - 1) != 0) return "unknown";
+  return name.data();
+}
+
+CampaignStore CampaignStore::open(const std::filesystem::path& path) {
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  SqliteDb db = SqliteDb::open(path);
+  migrate(db, schema_migrations());
+  return CampaignStore(std::move(db));
+}
+
+std::vector<RunStatus> CampaignStore::register_study(const Study& study) {
+  Transaction t(db_);
+  Statement s = db_.prepare(
+      "INSERT INTO studies(name, file, description, registered_at) VALUES(?,?,?,?) "
+      "ON CONFLICT(name) DO UPDATE SET file = excluded.file, description = excluded.description");
+  s.bind(1, study.name).bind(2, study.file).bind(3, study.description).bind(4, now_seconds()).run();
+  Statement run = db_.prepare(
+      "INSERT INTO runs(id, experiment, bed_key, spec_json, key_text, status) VALUES(?,?,?,?,?,'pending') "
+      "ON CONFLICT(id) DO NOTHING");
+  Statement member = db_.prepare(
+      "INSERT INTO study_runs(study, preset, run_id, label, position) VALUES(?,?,?,?,?) "
+      "ON CONFLICT(study, preset, run_id) DO UPDATE SET label = excluded.label, position = excluded.position");
+  Statement param = db_.prepare(
+      "INSERT INTO run_params(run_id, name, value, text) VALUES(?,?,?,?) ON CONFLICT DO NOTHING");
+  db_.prepare("DELETE FROM study_runs WHERE study = ? AND preset = ?").bind(1, study.name).bind(2, study.preset).run();
+  int position = 0;
+  for (const StudyRun& r : study.runs) {
+    run.reset();
+    run.bind(1, r.id).bind(2, terra::experiment_name(r.scene.drive.experiment)).bind(3, r.bed_key)
+        .bind(4, spec_json(r.scene)).bind(5, run_key_text(r.scene)).run();
+    member.reset();
+    member.bind(1, study.name).bind(2, study.preset).bind(3, r.id).bind(4, r.label).bind(5, position++).run();
+    for (const auto& [name, text] : physics_fields(r.scene)) {
+      param.reset();
+      char* end = nullptr;
+      const double v = std::strtod(text.c_str(), &end);
+      param.bind(1, r.id).bind(2, name);
+      if (end != text.c_str() && *end == '\0') param.bind(3, v);
+      else param.bind(3, nullptr);
+      param.bind(4, text).run();
+    }
+  }
+  t.commit();
+  return statuses(study.name, study.preset);
+}
+
+std::vector<RunStatus> CampaignStore::statuses(const std::string& study, const std::string& preset) {
+  Statement q = db_.prepare(
+      "SELECT r.id, m.label, r.status, COALESCE(r.error, ''), COALESCE(r.wall_seconds, 0), r.attempts "
+      "FROM study_runs m JOIN runs r ON r.id = m.run_id WHERE m.study = ? AND m.preset = ? ORDER BY m.position");
+  q.bind(1, study).bind(2, preset);
+  return read_statuses(q);
+}
+
+std::vector<std::string> CampaignStore::presets_of(const std::string& study) {
+  Statement q = db_.prepare("SELECT DISTINCT preset FROM study_runs WHERE study = ? ORDER BY preset");
+  q.bind(1, study);
+  std::vector<std::string> out;
+  for (Statement& row : q.rows()) out.push_back(row.column_text(0));
+  return out;
+}
+
+void CampaignStore::record_bed(const std::string& key, const std::string& key_text, const std::string& file,
+                               const terra::BedFigures& f) {
+  db_.prepare(
+         "INSERT INTO beds(key, key_text, file, particles, frozen, bulk_density, solid_fraction, coordination, "
+         "build_seconds, recorded_at) VALUES(?,?,?,?,?,?,?,?,?,?) ON CONFLICT(key) DO UPDATE SET file = excluded.file")
+      .bind(1, key).bind(2, key_text).bind(3, file).bind(4, f.particles).bind(5, f.frozen)
+      .bind(6, f.bulk_density).bind(7, f.solid_fraction).bind(8, f.coordination).bind(9, f.build_seconds)
+      .bind(10, now_seconds()).run();
+}
+
+bool CampaignStore::has_bed(const std::string& key) {
+  Statement q = db_.prepare("SELECT 1 FROM beds WHERE key = ?");
+  q.bind(1, key);
+  return q.step();
+}
+
+void CampaignStore::mark_running(const std::string& id, int threads) {
+  db_.prepare("UPDATE runs SET status = 'running', started_at = ?, host = ?, threads = ?, attempts = attempts + 1, "
+              "error = NULL WHERE id = ?")
+      .bind(1, now_seconds()).bind(2, host_name()).bind(3, threads).bind(4, id).run();
+}
+
+void CampaignStore::record_outcome(const std::string& id, const RunOutcome& o, int threads) {
+  Transaction t(db_);
+  db_.prepare("DELETE FROM metrics WHERE run_id = ?").bind(1, id).run();
+  Statement m = db_.prepare("INSERT INTO metrics(run_id, quantity, statistic, value) VALUES(?,?,?,?)");
+  for (const auto& [quantity, stats] : o.metrics)
+    for (const auto& [statistic, value] : stats) {
+      m.reset();
+      m.bind(1, id).bind(2, quantity).bind(3, statistic);
+      if (std::isfinite(value)) m.bind(4, value);
+      else m.bind(4, nullptr);
+      m.run();
+    }
+  // wall time adds up over the attempts a resumed run took
+  db_.prepare(
+         "UPDATE runs SET status = ?, error = ?, finished_at = ?, wall_seconds = COALESCE(wall_seconds, 0) + ?, "
+         "simulated_time = ?, threads = ?, host = ?, engine_version = ?, git_commit = ?, effects = ?, "
+         "soil_particles = ?, wheel_members = ?, escaped_grains = ?, window_start = ?, window_end = ?, "
+         "tracking_ok = ?, tracking_message = ?, resumed_from_step = ?, series_file = ? WHERE id = ?")
+      .bind(1, o.status).bind(2, o.error.empty() ? std::string_view() : std::string_view(o.error))
+      .bind(3, now_seconds()).bind(4, o.wall_seconds).bind(5, o.simulated_time).bind(6, threads)
+      .bind(7, host_name()).bind(8, dem::kEngineVersion).bind(9, wheelsoil::kGitCommit).bind(10, o.effects)
+      .bind(11, o.soil_particles).bind(12, o.wheel_members).bind(13, o.escaped_grains).bind(14, o.window_start)
+      .bind(15, o.window_end).bind(16, o.tracking_ok ? 1 : 0).bind(17, o.tracking_message)
+      .bind(18, o.resumed_from_step).bind(19, o.series_file).bind(20, id).run();
+  t.commit();
+}
+
+void CampaignStore::record_failure(const std::string& id, const std::string& status, const std::string& error) {
+  db_.prepare("UPDATE runs SET status = ?, error = ?, finished_at = ? WHERE id = ?")
+      .bind(1, status).bind(2, error).bind(3, now_seconds()).bind(4, id).run();
+}
+
+}  // namespace campaign

@@ -1,0 +1,57 @@
+#pragma once
+// The campaign's ledger in SQLite: studies, runs, their parameters and metrics,
+// and the soil beds, with views that put the paper's comparisons one SELECT away.
+// The schema (versioned by PRAGMA user_version) is documented in
+// campaign/store/README.md. Only the coordinator writes.
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "run/outcome.hpp"
+#include "store/sqlite_db.hpp"
+#include "study/study.hpp"
+#include "terra/soil_bed.hpp"
+
+namespace campaign {
+
+inline constexpr const char* kDefaultDatabase = "campaign.db";
+
+struct RunStatus {
+  std::string id, label, status, error;
+  double wall_seconds = 0.0;
+  int attempts = 0;
+};
+
+class CampaignStore {
+ public:
+  // Creates the file and brings its schema up to date.
+  static CampaignStore open(const std::filesystem::path& path);
+
+  // Records the study, its preset's runs (new ones as 'pending'; existing runs keep
+  // their status) and their parameters. Returns the status of every run of the preset.
+  std::vector<RunStatus> register_study(const Study& study);
+  std::vector<RunStatus> statuses(const std::string& study, const std::string& preset);
+  std::vector<std::string> presets_of(const std::string& study);
+
+  void record_bed(const std::string& key, const std::string& key_text, const std::string& file,
+                  const terra::BedFigures& figures);
+  bool has_bed(const std::string& key);
+
+  void mark_running(const std::string& id, int threads);
+  // "Done" is the run's metrics and its status committed together, or nothing.
+  void record_outcome(const std::string& id, const RunOutcome& outcome, int threads);
+  void record_failure(const std::string& id, const std::string& status, const std::string& error);
+
+  SqliteDb& db() { return db_; }
+
+ private:
+  explicit CampaignStore(SqliteDb db) : db_(std::move(db)) {}
+  SqliteDb db_;
+};
+
+// The host name, for the runs table.
+std::string host_name();
+
+}  // namespace campaign

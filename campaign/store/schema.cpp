@@ -1,0 +1,103 @@
+#include "store/schema.hpp"
+
+#include <array>
+
+namespace campaign {
+
+namespace {
+
+constexpr std::string_view kTables = R"sql(
+CREATE TABLE studies(
+  name TEXT PRIMARY KEY, file TEXT NOT NULL, description TEXT, registered_at REAL);
+CREATE TABLE runs(
+  id TEXT PRIMARY KEY,              -- content hash of the physics fields (key_text)
+  experiment TEXT NOT NULL,         -- slip_drive | digging | rough_drive
+  bed_key TEXT NOT NULL,
+  spec_json TEXT NOT NULL,          -- the physics fields as canonical JSON
+  key_text TEXT NOT NULL,           -- exactly what the id hashes
+  status TEXT NOT NULL CHECK(status IN ('pending','running','done','failed','interrupted')),
+  error TEXT,
+  attempts INTEGER NOT NULL DEFAULT 0,
+  started_at REAL, finished_at REAL,  -- unix seconds
+  wall_seconds REAL,                 -- summed over attempts (a resumed run's parts)
+  simulated_time REAL, threads INTEGER, host TEXT, engine_version TEXT, git_commit TEXT,
+  effects TEXT, soil_particles INTEGER, wheel_members INTEGER, escaped_grains INTEGER,
+  window_start REAL, window_end REAL, tracking_ok INTEGER, tracking_message TEXT,
+  resumed_from_step INTEGER, series_file TEXT);
+CREATE TABLE study_runs(
+  study TEXT NOT NULL REFERENCES studies(name), preset TEXT NOT NULL,
+  run_id TEXT NOT NULL REFERENCES runs(id), label TEXT, position INTEGER,
+  PRIMARY KEY(study, preset, run_id));
+CREATE TABLE run_params(
+  run_id TEXT NOT NULL REFERENCES runs(id), name TEXT NOT NULL, value REAL, text TEXT NOT NULL,
+  PRIMARY KEY(run_id, name));
+CREATE TABLE metrics(
+  run_id TEXT NOT NULL REFERENCES runs(id), quantity TEXT NOT NULL, statistic TEXT NOT NULL, value REAL,
+  PRIMARY KEY(run_id, quantity, statistic));
+CREATE TABLE beds(
+  key TEXT PRIMARY KEY, key_text TEXT NOT NULL, file TEXT NOT NULL, particles INTEGER, frozen INTEGER,
+  bulk_density REAL, solid_fraction REAL, coordination REAL, build_seconds REAL, recorded_at REAL);
+)sql";
+
+// One row per run of a study with the paper's quantities side by side.
+constexpr std::string_view kViews = R"sql(
+CREATE VIEW run_results AS
+SELECT m.study, m.preset, m.label, r.id AS run_id, r.experiment, r.status,
+  (SELECT value FROM run_params p WHERE p.run_id = r.id AND p.name = 'drive.slip') AS slip,
+  (SELECT value FROM run_params p WHERE p.run_id = r.id AND p.name = 'bed.amplitude') AS amplitude,
+  (SELECT value FROM run_params p WHERE p.run_id = r.id AND p.name = 'bed.wavenumber') AS wavenumber,
+  MAX(CASE WHEN x.quantity = 'drawbar_pull' AND x.statistic = 'mean' THEN x.value END) AS drawbar_pull,
+  MAX(CASE WHEN x.quantity = 'drawbar_pull' AND x.statistic = 'std_error' THEN x.value END) AS drawbar_pull_se,
+  MAX(CASE WHEN x.quantity = 'torque' AND x.statistic = 'mean' THEN x.value END) AS torque,
+  MAX(CASE WHEN x.quantity = 'torque' AND x.statistic = 'std_error' THEN x.value END) AS torque_se,
+  MAX(CASE WHEN x.quantity = 'sinkage' AND x.statistic = 'mean' THEN x.value END) AS sinkage,
+  MAX(CASE WHEN x.quantity = 'sinkage' AND x.statistic = 'std_error' THEN x.value END) AS sinkage_se,
+  MAX(CASE WHEN x.quantity = 'slip' AND x.statistic = 'mean' THEN x.value END) AS held_slip,
+  r.wall_seconds, r.simulated_time, r.soil_particles, r.wheel_members
+FROM study_runs m JOIN runs r ON r.id = m.run_id LEFT JOIN metrics x ON x.run_id = r.id
+GROUP BY m.study, m.preset, r.id;
+
+-- Rough minus flat, in percent of |flat| (PAPER.md §7), per study, preset and slip;
+-- the standard error propagated from both means (first order, independent runs).
+CREATE VIEW percent_change AS
+SELECT r.study, r.preset, r.slip, r.amplitude, r.wavenumber,
+  100.0 * (r.drawbar_pull - f.drawbar_pull) / ABS(f.drawbar_pull) AS drawbar_pull_pct,
+  100.0 * SQRT(r.drawbar_pull_se * r.drawbar_pull_se
+               + (r.drawbar_pull / f.drawbar_pull) * (r.drawbar_pull / f.drawbar_pull) * f.drawbar_pull_se * f.drawbar_pull_se)
+        / ABS(f.drawbar_pull) AS drawbar_pull_pct_se,
+  100.0 * (r.torque - f.torque) / ABS(f.torque) AS torque_pct,
+  100.0 * SQRT(r.torque_se * r.torque_se
+               + (r.torque / f.torque) * (r.torque / f.torque) * f.torque_se * f.torque_se)
+        / ABS(f.torque) AS torque_pct_se,
+  r.run_id, f.run_id AS flat_run_id
+FROM run_results r JOIN run_results f
+  ON f.study = r.study AND f.preset = r.preset AND f.slip = r.slip AND f.amplitude = 0
+WHERE r.amplitude > 0 AND r.status = 'done' AND f.status = 'done';
+
+-- Min, quartiles and max of drawbar pull and torque per run (PAPER.md Figs. 12a, 13a).
+CREATE VIEW spreads AS
+SELECT m.study, m.preset, m.label, r.id AS run_id,
+  (SELECT value FROM run_params p WHERE p.run_id = r.id AND p.name = 'drive.slip') AS slip,
+  (SELECT value FROM run_params p WHERE p.run_id = r.id AND p.name = 'bed.amplitude') AS amplitude,
+  (SELECT value FROM run_params p WHERE p.run_id = r.id AND p.name = 'bed.wavenumber') AS wavenumber,
+  x.quantity,
+  MAX(CASE WHEN x.statistic = 'min' THEN x.value END) AS min,
+  MAX(CASE WHEN x.statistic = 'p25' THEN x.value END) AS p25,
+  MAX(CASE WHEN x.statistic = 'p50' THEN x.value END) AS median,
+  MAX(CASE WHEN x.statistic = 'p75' THEN x.value END) AS p75,
+  MAX(CASE WHEN x.statistic = 'max' THEN x.value END) AS max
+FROM study_runs m JOIN runs r ON r.id = m.run_id JOIN metrics x ON x.run_id = r.id
+WHERE r.status = 'done' AND x.quantity IN ('drawbar_pull', 'torque')
+GROUP BY m.study, m.preset, r.id, x.quantity;
+)sql";
+
+constexpr std::array kMigrations{
+    Migration{1, kTables},
+    Migration{2, kViews},
+};
+
+}  // namespace
+
+std::span<const Migration> schema_migrations() { return kMigrations; }
+
+}  // namespace campaign

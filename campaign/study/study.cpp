@@ -1,0 +1,240 @@
+#include "study/study.hpp"
+
+#include <map>
+#include <memory>
+
+#include "terra/bed_file.hpp"
+
+namespace campaign {
+
+namespace {
+
+// One value a layer sets: "bed.amplitude" -> its node (null: remove the key).
+using Overrides = std::vector<std::pair<std::string, YamlNode>>;
+
+void set(Overrides& layer, const std::string& path, const YamlNode& value) {
+  for (auto& [p, v] : layer)
+    if (p == path) {
+      v = value;
+      return;
+    }
+  layer.emplace_back(path, value);
+}
+
+void check_path(const YamlNode& at, const std::string& path) {
+  if (!is_scene_key(path))
+    at.fail("'" + path + "' is not a scene value (expected section.key, e.g. bed.amplitude or drive.slip; "
+            "see campaign/scene/scene_file.hpp)");
+}
+
+// A scene-shaped map ({experiment: ..., bed: {amplitude: ...}}) as one layer.
+Overrides scene_layer(const YamlNode& scene) {
+  Overrides layer;
+  if (scene.is_null()) return layer;
+  if (!scene.is_map()) scene.fail("expected a map of scene sections (wheel, bed, drive, outputs)");
+  for (const auto& [section, node] : scene.entries()) {
+    if (section == "experiment") {
+      layer.emplace_back(section, node);
+      continue;
+    }
+    if (!node.is_map()) {
+      check_path(node, section + ".?");
+      node.fail("expected a map of " + section + " values");
+    }
+    for (const auto& [key, value] : node.entries()) {
+      const std::string path = section + "." + key;
+      check_path(value, path);
+      layer.emplace_back(path, value);
+    }
+  }
+  return layer;
+}
+
+// A map of dotted keys ({bed.amplitude: 6.5 mm}) as one layer.
+Overrides dotted_layer(const YamlNode& map) {
+  if (!map.is_map()) map.fail("expected a map of scene values (bed.amplitude: 6.5 mm, ...)");
+  Overrides layer;
+  for (const auto& [path, value] : map.entries()) {
+    check_path(value, path);
+    if (!value.is_scalar()) value.fail("expected a single value");
+    layer.emplace_back(path, value);
+  }
+  return layer;
+}
+
+// The scene of base <- layers, read by the same code as a scene file, so every
+// value keeps its own line and column.
+SceneFile resolve(const YamlNode& where, const Overrides& merged) {
+  std::map<std::string, YAML::Node> sections;
+  YAML::Node root(YAML::NodeType::Map);
+  for (const auto& [path, value] : merged) {
+    if (value.is_null()) continue;  // removed by a preset
+    YAML::Node leaf = value.raw();
+    const auto dot = path.find('.');
+    if (dot == std::string::npos) {
+      root[path] = leaf;
+      continue;
+    }
+    auto [it, fresh] = sections.try_emplace(path.substr(0, dot), YAML::Node(YAML::NodeType::Map));
+    it->second[path.substr(dot + 1)] = leaf;
+  }
+  for (auto& [name, node] : sections) root[name] = node;
+  const YamlNode scene(root, std::make_shared<const std::string>(where.file()), "",
+                       YAML::Mark());
+  return load_scene(scene);
+}
+
+Overrides merge(Overrides base, const Overrides& layer) {
+  for (const auto& [path, value] : layer) set(base, path, value);
+  return base;
+}
+
+struct Combination {
+  Overrides values;
+  std::vector<std::pair<std::string, std::string>> written;
+};
+
+// product x zip x rows of one block, in document order (the last key varies fastest).
+std::vector<Combination> combinations(const YamlNode& block) {
+  std::vector<Combination> out{{}};
+  const auto cross = [&out](const std::vector<Overrides>& options) {
+    std::vector<Combination> next;
+    for (const Combination& c : out)
+      for (const Overrides& o : options) {
+        Combination n = c;
+        for (const auto& [path, value] : o) {
+          set(n.values, path, value);
+          n.written.emplace_back(path, value.as<std::string>());
+        }
+        next.push_back(std::move(n));
+      }
+    out = std::move(next);
+  };
+  if (const auto product = block.find("product")) {
+    for (const auto& [path, values] : product->entries()) {
+      check_path(values, path);
+      if (!values.is_sequence() || values.size() == 0) values.fail("expected a non-empty list of values");
+      std::vector<Overrides> options;
+      for (const YamlNode& v : values.items()) options.push_back({{path, v}});
+      cross(options);
+    }
+  }
+  if (const auto zip = block.find("zip")) {
+    std::vector<Overrides> tuples;
+    std::size_t length = 0;
+    for (const auto& [path, values] : zip->entries()) {
+      check_path(values, path);
+      if (!values.is_sequence() || values.size() == 0) values.fail("expected a non-empty list of values");
+      if (tuples.empty()) {
+        length = values.size();
+        tuples.resize(length);
+      } else if (values.size() != length) {
+        values.fail("zip lists must have equal lengths: this one has " + std::to_string(values.size()) +
+                    ", the first " + std::to_string(length));
+      }
+      for (std::size_t k = 0; k < length; ++k) tuples[k].emplace_back(path, values.at(k));
+    }
+    if (!tuples.empty()) cross(tuples);
+  }
+  if (const auto rows = block.find("rows")) {
+    if (!rows->is_sequence()) rows->fail("expected a list of rows (maps of scene values)");
+    std::vector<Overrides> options;
+    for (const YamlNode& row : rows->items()) options.push_back(dotted_layer(row));
+    if (!options.empty()) cross(options);
+  }
+  return out;
+}
+
+// Does replacing the run's values by the exclude entry's leave the run unchanged?
+bool excluded(const YamlNode& where, const Overrides& run, const std::string& id, const YamlNode& excludes) {
+  if (!excludes.is_sequence()) excludes.fail("expected a list of maps of scene values");
+  for (const YamlNode& entry : excludes.items())
+    if (run_id(resolve(where, merge(run, dotted_layer(entry)))) == id) return true;
+  return false;
+}
+
+}  // namespace
+
+Study load_study(const std::filesystem::path& path, const std::optional<std::string>& wanted) {
+  const YamlDoc doc = load_yaml_file(path);
+  const YamlNode root = doc.root();
+  if (!root.is_map()) root.fail("a study file is a map with at least 'scene'");
+  root.check_keys({"study", "description", "scene", "default_preset", "presets", "matrix", "exclude"});
+  Study study;
+  study.file = path.string();
+  study.name = root.optional<std::string>("study", path.stem().string());
+  study.description = root.optional<std::string>("description", "");
+  const Overrides base = scene_layer(root.at("scene"));
+
+  // the preset: the one asked for, else the file's default
+  Overrides preset;
+  const std::optional<YamlNode> presets = root.find("presets");
+  if (presets) {
+    if (!presets->is_map()) presets->fail("expected a map of named presets");
+    for (const auto& [name, node] : presets->entries()) {
+      study.presets.push_back(name);
+      (void)scene_layer(node);  // every preset's keys are checked, not only the one run
+    }
+  }
+  study.preset = wanted ? *wanted : root.optional<std::string>("default_preset", "base");
+  if (study.preset != "base" || wanted) {
+    if (!presets || !presets->has(study.preset)) {
+      std::string known;
+      for (const auto& p : study.presets) known += (known.empty() ? "" : ", ") + p;
+      const std::string message = "no preset '" + study.preset + "' in " + study.file +
+                                  " (presets: " + (known.empty() ? "none" : known) + ")";
+      if (!wanted && root.has("default_preset")) root.at("default_preset").fail(message);
+      throw YamlError(study.file, 0, 0, message);
+    }
+    preset = scene_layer(presets->at(study.preset));
+  }
+  const Overrides scene = merge(base, preset);
+
+  // the matrix: one block or a list of blocks
+  std::vector<YamlNode> blocks;
+  if (const auto matrix = root.find("matrix")) {
+    if (matrix->is_sequence()) blocks = matrix->items();
+    else blocks.push_back(*matrix);
+  }
+  const std::optional<YamlNode> global_exclude = root.find("exclude");
+  if (blocks.empty()) {
+    const SceneFile s = resolve(root.at("scene"), scene);
+    study.runs.push_back({run_id(s), "", {}, s, terra::bed_key(s.block, s.bed)});
+    return study;
+  }
+  for (const YamlNode& block : blocks) {
+    if (!block.is_map()) block.fail("a matrix block is a map of product, zip, rows, set and exclude");
+    block.check_keys({"product", "zip", "rows", "set", "exclude"});
+    const Overrides constants = block.has("set") ? dotted_layer(block.at("set")) : Overrides{};
+    for (const Combination& c : combinations(block)) {
+      const Overrides run = merge(merge(scene, constants), c.values);
+      const SceneFile s = resolve(block, run);
+      const std::string id = run_id(s);
+      if ((block.has("exclude") && excluded(block, run, id, block.at("exclude"))) ||
+          (global_exclude && excluded(block, run, id, *global_exclude)))
+        continue;
+      bool duplicate = false;
+      for (const StudyRun& r : study.runs) duplicate = duplicate || r.id == id;
+      if (duplicate) {
+        ++study.merged_duplicates;
+        continue;
+      }
+      std::string label;
+      for (const auto& [k, v] : c.written) label += (label.empty() ? "" : " ") + k + "=" + v;
+      study.runs.push_back({id, label, c.written, s, terra::bed_key(s.block, s.bed)});
+    }
+  }
+  return study;
+}
+
+std::vector<std::pair<std::string, const StudyRun*>> study_beds(const Study& study) {
+  std::vector<std::pair<std::string, const StudyRun*>> beds;
+  for (const StudyRun& r : study.runs) {
+    bool seen = false;
+    for (const auto& b : beds) seen = seen || b.first == r.bed_key;
+    if (!seen) beds.emplace_back(r.bed_key, &r);
+  }
+  return beds;
+}
+
+}  // namespace campaign

@@ -1,0 +1,110 @@
+// The campaign database: the percent-change arithmetic of `campaign export` on
+// known rows, other exports, and `campaign query` refusing to write.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "cli_runner.hpp"
+#include "store/campaign_store.hpp"
+
+using Catch::Matchers::Contains;
+
+namespace {
+
+std::string tmp(const std::string& name) { return std::string(WHEELSOIL_TEST_TMP) + "/" + name; }
+
+using Cli = test_cli::Result;
+using test_cli::run;
+
+campaign::RunOutcome outcome(double dp, double dp_se, double torque, double torque_se) {
+  campaign::RunOutcome o;
+  o.status = "done";
+  o.simulated_time = 1.0;
+  o.wall_seconds = 2.0;
+  o.metrics["drawbar_pull"] = {{"mean", dp}, {"std_error", dp_se}, {"min", dp - 3}, {"p25", dp - 1},
+                               {"p50", dp},  {"p75", dp + 1},      {"max", dp + 4}};
+  o.metrics["torque"] = {{"mean", torque}, {"std_error", torque_se}, {"min", 1}, {"p25", 1.5},
+                         {"p50", 2},       {"p75", 2.5},             {"max", 3}};
+  o.metrics["sinkage"] = {{"mean", 0.01}, {"std_error", 0.001}};
+  return o;
+}
+
+// flat, and two rough profiles at one slip
+const char* kStudy = R"(study: known_rows
+scene:
+  experiment: rough_drive
+  wheel: {type: mer}
+  bed: {width: 0.2 m, length: 0.5 m, depth: 0.04 m}
+  drive: {slip: 0.3, hold: 3 s}
+matrix:
+  - product: {bed.amplitude: [5 mm, 10 mm]}
+    set: {bed.wavenumber: 32.2 rad/m}
+  - rows: [{drive.slip: 0.3}]
+)";
+
+}  // namespace
+
+TEST_CASE("export percent-change: 100 (rough - flat) / |flat| with the propagated error", "[store][export]") {
+  const std::string study_file = tmp("known_rows.yaml");
+  std::ofstream(study_file) << kStudy;
+  const std::string db = tmp("known_rows.db");
+  std::filesystem::remove(db);
+  {
+    campaign::CampaignStore store = campaign::CampaignStore::open(db);
+    const campaign::Study study = campaign::load_study(study_file);
+    REQUIRE(study.runs.size() == 3);
+    store.register_study(study);
+    store.record_outcome(study.runs[0].id, outcome(12.0, 0.3, 2.1, 0.1), 1);  // A = 5 mm
+    store.record_outcome(study.runs[1].id, outcome(7.0, 0.2, 3.0, 0.05), 1);  // A = 10 mm
+    store.record_outcome(study.runs[2].id, outcome(10.0, 0.5, 2.0, 0.1), 1);  // flat
+  }
+  // 5 mm: (12 - 10)/10 = +20 %, error 100 sqrt(0.3^2 + 1.2^2 0.5^2)/10 = 6.708 %
+  //       torque (2.1 - 2)/2 = +5 %, error 100 sqrt(0.1^2 + 1.05^2 0.1^2)/2 = 7.25 %: within 2 errors
+  // 10 mm: (7 - 10)/10 = -30 %, error 100 sqrt(0.2^2 + 0.7^2 0.5^2)/10 = 4.031 %
+  const Cli csv = run({"export", study_file, "--table", "percent-change", "--format", "csv", "--db", db});
+  REQUIRE(csv.code == 0);
+  CHECK_THAT(csv.out, Contains("0.300,drawbar_pull,5,20±6.71"));
+  CHECK_THAT(csv.out, Contains("0.300,drawbar_pull,10,-30±4.03"));
+  CHECK_THAT(csv.out, Contains("0.300,torque,5,5±7.25"));
+  CHECK_THAT(csv.out, Contains("0.300,torque,10,50±7.91"));
+  const Cli md = run({"export", study_file, "--table", "percent-change", "--db", db});
+  REQUIRE(md.code == 0);
+  CHECK_THAT(md.out, Contains("+20.0 ± 6.7  "));
+  CHECK_THAT(md.out, Contains("+5.0 ± 7.3 ~"));  // not distinguishable from zero
+  CHECK_THAT(md.out, Contains("32.2 \"cycles/m\" (32.2 rad/m)"));
+  CHECK(md.err.empty());  // every run is done
+
+  const Cli spread = run({"export", study_file, "--table", "spread", "--format", "csv", "--db", db});
+  REQUIRE(spread.code == 0);
+  CHECK_THAT(spread.out, Contains("0.300,drawbar_pull,5,32.2,9.000,11.000,12.000,13.000,16.000"));
+
+  // the view is one SELECT away for sqlite3 users too
+  const Cli q = run({"query", "--db", db, "--csv",
+                     "SELECT amplitude, ROUND(drawbar_pull_pct, 6) FROM percent_change ORDER BY amplitude"});
+  REQUIRE(q.code == 0);
+  CHECK(q.out == "amplitude,\"ROUND(drawbar_pull_pct, 6)\"\n0.005,20.0\n0.01,-30.0\n");
+}
+
+TEST_CASE("campaign query opens the database read-only", "[store][query]") {
+  const std::string db = tmp("readonly.db");
+  std::filesystem::remove(db);
+  const std::string study_file = tmp("readonly.yaml");
+  std::ofstream(study_file) << kStudy;
+  {
+    campaign::CampaignStore store = campaign::CampaignStore::open(db);
+    store.register_study(campaign::load_study(study_file));
+  }
+  for (const std::string sql : {"DELETE FROM runs", "UPDATE runs SET status = 'done'",
+                                "CREATE TABLE x(a)", "DROP VIEW percent_change"}) {
+    INFO(sql);
+    const Cli r = run({"query", "--db", db, sql});
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Contains("readonly"));
+  }
+  const Cli count = run({"query", "--db", db, "--csv", "SELECT COUNT(*) AS n, MIN(status) AS s FROM runs"});
+  CHECK(count.out == "n,s\n3,pending\n");
+  // a missing run is named, not drawn as an empty table
+  const Cli e = run({"export", study_file, "--table", "percent-change", "--db", db});
+  CHECK_THAT(e.err, Contains("3 run(s) of known_rows preset base are not done"));
+}

@@ -1,0 +1,188 @@
+// Study files: the paper's matrices expand to 63, 7 and 1 runs; run ids hash the
+// physics and nothing else; quantities take units; every broken study names its
+// file, line and key.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "cli_runner.hpp"
+#include "study/study.hpp"
+#include "study/units.hpp"
+
+using Catch::Matchers::Contains;
+using campaign::load_study;
+
+namespace {
+
+std::string studies(const std::string& name) { return std::string(WHEELSOIL_SOURCE_DIR) + "/studies/" + name; }
+
+using test_cli::write_file;
+
+const char* kBase = R"(study: tiny
+scene:
+  experiment: rough_drive
+  wheel: {type: mer}
+  bed: {width: 0.2 m, length: 0.5 m, depth: 0.04 m}
+  drive: {slip: 0.3, hold: 3 s}
+)";
+
+}  // namespace
+
+TEST_CASE("the paper's studies expand to 63, 7 and 1 runs in every preset", "[study]") {
+  for (const std::string preset : {"paper", "default", "smoke"}) {
+    const campaign::Study rough = load_study(studies("rough_terrain.yaml"), preset);
+    CHECK(rough.runs.size() == 63);
+    CHECK(rough.merged_duplicates == 0);
+    // 20 profiles + 1 flat bed, each shared by its 3 slips
+    CHECK(campaign::study_beds(rough).size() == 21);
+    CHECK(load_study(studies("smooth_slip_sweep.yaml"), preset).runs.size() == 7);
+    CHECK(campaign::study_beds(load_study(studies("smooth_slip_sweep.yaml"), preset)).size() == 1);
+    CHECK(load_study(studies("wheel_digging.yaml"), preset).runs.size() == 1);
+  }
+  const campaign::Study d = load_study(studies("rough_terrain.yaml"));
+  CHECK(d.preset == "default");
+  CHECK(d.presets == std::vector<std::string>{"paper", "default", "smoke"});
+}
+
+TEST_CASE("the paper preset holds Table 6's values exactly", "[study]") {
+  const campaign::Study s = load_study(studies("rough_terrain.yaml"), std::string("paper"));
+  std::set<double> amplitudes, wavenumbers, slips;
+  for (const auto& r : s.runs) {
+    amplitudes.insert(r.scene.bed.profile.amplitude);
+    wavenumbers.insert(r.scene.bed.profile.wavenumber);
+    slips.insert(r.scene.drive.slip);
+    CHECK(r.scene.bed.width == 0.3);
+    CHECK(r.scene.bed.length == 2.5);
+    CHECK(r.scene.bed.depth == 0.15);
+    CHECK(r.scene.drive.forward_speed == 0.1);
+    CHECK(r.scene.drive.dt == 3e-5);
+    CHECK(r.scene.wheel.mass == 8.155);
+    CHECK(r.scene.wheel_type == "mer");
+    CHECK(r.scene.drive.rest_time + r.scene.drive.ramp_time + r.scene.drive.hold_time == Approx(20.0));
+  }
+  CHECK(amplitudes == std::set<double>{0.0, 6.5e-3, 9.75e-3, 13e-3, 16.25e-3, 19.5e-3});
+  CHECK(wavenumbers == std::set<double>{0.0, 16.1, 32.2, 48.3, 64.4});
+  CHECK(slips == std::set<double>{0.05, 0.30, 0.55});
+}
+
+TEST_CASE("run ids hash the physics fields and survive a resolved round trip", "[study]") {
+  const campaign::Study s = load_study(studies("rough_terrain.yaml"), std::string("default"));
+  std::set<std::string> ids;
+  for (const auto& r : s.runs) ids.insert(r.id);
+  CHECK(ids.size() == 63);  // every run differs in amplitude, wavenumber or slip
+  for (const auto& r : s.runs) {
+    // the resolved scene file the worker reads gives the same id
+    const std::string path = write_file("resolved.yaml", campaign::resolved_scene_yaml(r.scene));
+    CHECK(campaign::run_id(campaign::load_scene_file(path)) == r.id);
+  }
+  SECTION("outputs do not change an id, an amplitude does") {
+    const std::string a = write_file("a.yaml", std::string(kBase) + "  # outputs only\n");
+    const std::string b = write_file("b.yaml", std::string(kBase) + "matrix: {set: {outputs.series: false}}\n");
+    const std::string c = write_file("c.yaml", std::string(kBase) + "matrix: {set: {bed.amplitude: 6.5 mm, bed.wavenumber: 32.2}}\n");
+    const std::string c2 = write_file("c2.yaml", std::string(kBase) + "matrix: {set: {bed.amplitude: 0.0065, bed.wavenumber: 32.2 rad/m}}\n");
+    const std::string id_a = load_study(a).runs.at(0).id;
+    CHECK(load_study(b).runs.at(0).id == id_a);
+    CHECK(load_study(c).runs.at(0).id != id_a);
+    CHECK(load_study(c2).runs.at(0).id == load_study(c).runs.at(0).id);  // units resolve to the same SI value
+    // threads and folders are not scene fields at all
+    CHECK_THAT(campaign::run_key_text(load_study(a).runs.at(0).scene), !Contains("thread") && !Contains("dir"));
+  }
+}
+
+TEST_CASE("product, zip, rows, set and exclude combine as documented", "[study]") {
+  const std::string path = write_file("matrix.yaml", std::string(kBase) + R"(matrix:
+  - product: {bed.amplitude: [5 mm, 10 mm], drive.slip: [0.1, 0.2, 0.3]}
+    set: {bed.wavenumber: 32.2 rad/m}
+    exclude: [{bed.amplitude: 0.005, drive.slip: 0.2}]
+  - zip: {bed.amplitude: [4 mm, 8 mm], bed.wavenumber: [16.1, 64.4]}
+    rows: [{drive.slip: 0.1}, {drive.slip: 0.5}]
+  - rows: [{drive.slip: 0.3}]
+exclude: [{drive.slip: 0.5, bed.amplitude: 8 mm, bed.wavenumber: 64.4}]
+)");
+  const campaign::Study s = load_study(path);
+  for (const auto& r : s.runs) UNSCOPED_INFO(r.label << " " << r.scene.bed.profile.amplitude << " " << r.scene.bed.profile.wavenumber << " " << r.scene.drive.slip);
+  // 6 - 1 excluded; 2 zipped x 2 rows - 1 excluded; 1 flat row
+  REQUIRE(s.runs.size() == 5 + 3 + 1);
+  CHECK(s.runs[0].label == "bed.amplitude=5 mm drive.slip=0.1");
+  CHECK(s.runs[1].scene.drive.slip == 0.3);  // 0.2 excluded for 5 mm
+  CHECK(s.runs[5].scene.bed.profile.wavenumber == 16.1);
+  CHECK(s.runs[5].scene.bed.profile.amplitude == 0.004);
+  CHECK(s.runs[8].scene.bed.profile.flat());
+}
+
+TEST_CASE("derived values: periods set the window and hold, length auto fits the travel", "[study]") {
+  const std::string path = write_file("derived.yaml", R"(scene:
+  experiment: rough_drive
+  wheel: {type: mer}
+  bed: {width: 0.2 m, length: auto, depth: 0.04 m, amplitude: 10 mm, wavenumber: 32.2 rad/m}
+  drive: {slip: 0.3, periods: 2, lead_in: 0.5 s, rest: 0.2 s, ramp: 0.3 s}
+)");
+  const campaign::SceneFile s = load_study(path).runs.at(0).scene;
+  const double period_time = 2 * M_PI / 32.2 / 0.1;
+  CHECK(s.drive.window == Approx(2 * period_time).epsilon(1e-12));
+  CHECK(s.drive.hold_time == Approx(0.5 + 2 * period_time).epsilon(1e-12));
+  const double travel = 0.1 * (0.15 + s.drive.hold_time);
+  CHECK(s.bed.length > travel + 2 * 0.13);
+  CHECK(s.bed.length < travel + 2 * 0.13 + 0.1);
+  CHECK(terra::averaging_window(s.drive, s.bed.profile).second -
+            terra::averaging_window(s.drive, s.bed.profile).first ==
+        Approx(2 * period_time));
+}
+
+TEST_CASE("quantities: SI numbers or a unit of the key's dimension", "[study][units]") {
+  const auto doc = campaign::load_yaml_string("{a: 6.5 mm, b: 0.3 rad/s, c: 5 kPa, d: 12, e: 5 %, f: 2 rpm}", "u.yaml");
+  using campaign::Dimension;
+  const auto& r = doc.root();
+  CHECK(campaign::quantity(r.at("a"), Dimension::kLength) == Approx(6.5e-3).epsilon(1e-15));
+  CHECK(campaign::quantity(r.at("b"), Dimension::kAngularSpeed) == 0.3);
+  CHECK(campaign::quantity(r.at("c"), Dimension::kPressure) == 5000.0);
+  CHECK(campaign::quantity(r.at("d"), Dimension::kLength) == 12.0);
+  CHECK(campaign::quantity(r.at("e"), Dimension::kNone) == Approx(0.05));
+  CHECK(campaign::quantity(r.at("f"), Dimension::kAngularSpeed) == Approx(2 * 2 * M_PI / 60));
+  CHECK_THROWS_WITH(campaign::quantity(r.at("a"), Dimension::kTime),
+                    Contains("u.yaml:1:5") && Contains("key 'a'") && Contains("unit 'mm' is not right here"));
+}
+
+TEST_CASE("broken studies name the file, line and key", "[study][errors]") {
+  struct Broken {
+    const char* what;
+    std::string text;
+    std::vector<std::string> expected;
+  };
+  const std::string base(kBase);
+  const std::vector<Broken> cases = {
+      {"unknown unit", base + "matrix: {product: {bed.amplitude: [6.5 mmm]}}\n",
+       {":7:36:", "key 'bed.amplitude'", "unknown unit 'mmm'"}},
+      {"wrong dimension", base + "matrix: {product: {bed.amplitude: [6.5 s]}}\n",
+       {":7:36:", "unit 's' is not right here", "a length"}},
+      {"unknown matrix key", base + "matrix: {product: {bed.amplitud: [1 mm]}}\n",
+       {":7:20:", "'bed.amplitud' is not a scene value"}},
+      {"unknown scene key", "scene:\n  experiment: rough_drive\n  wheel: {type: mer, size: 3}\n  drive: {slip: 0.3}\n",
+       {":3:28:", "'wheel.size' is not a scene value"}},
+      {"unknown top-level key", base + "matrx: {}\n", {":7:1:", "unknown key 'matrx'"}},
+      {"unknown preset key", base + "presets: {fast: {drive: {speed: 1}}}\n",
+       {":7:33:", "'drive.speed' is not a scene value"}},
+      {"zip lengths", base + "matrix: {zip: {drive.slip: [0.1, 0.2], bed.seed: [1]}}\n",
+       {":7:", "zip lists must have equal lengths"}},
+      {"not a number", base + "matrix: {product: {drive.slip: [fast]}}\n", {":7:33:", "key 'drive.slip'", "got 'fast'"}},
+      {"default preset missing", base + "default_preset: quick\npresets: {slow: {}}\n",
+       {":7:17:", "no preset 'quick'", "presets: slow"}},
+      {"slip out of range", base + "matrix: {rows: [{drive.slip: 1.2}]}\n", {":7:30:", "slip must be below 1"}},
+  };
+  for (const Broken& b : cases) {
+    INFO(b.what);
+    const std::string path = write_file("broken.yaml", b.text);
+    try {
+      (void)load_study(path);
+      FAIL("accepted a broken study");
+    } catch (const campaign::YamlError& e) {
+      const std::string what = e.what();
+      INFO(what);
+      CHECK_THAT(what, Contains("broken.yaml"));
+      for (const auto& x : b.expected) CHECK_THAT(what, Contains(x));
+    }
+  }
+  CHECK_THROWS_WITH(load_study(studies("wheel_digging.yaml"), std::string("fastest")),
+                    Contains("no preset 'fastest'") && Contains("paper, default, smoke"));
+}
