@@ -15,10 +15,12 @@ default_preset: default
 presets:
   paper: {}
   default:
-    # DEFAULT_PRESET_DIGGING
+    # Laptop size (a few minutes on 2 cores): the paper's whole schedule (11 s) on 8-16 mm
+    # grains at dt = 6e-5 s, a 0.25 m x 0.4 m bed 0.08 m deep (the wheel sinks ~60 mm in
+    # 11 s at this grain size: measured), wheel members at twice the paper's spacing.
     wheel: {member_scale: 2}
-    bed: {width: 0.2 m, length: 0.35 m, depth: 0.06 m, min_diameter: 8 mm, max_diameter: 16 mm, block_side: 0.05 m}
-    drive: {rest: 0.3 s, ramp: 0.3 s, hold: 4 s, window: 2 s, dt: 6e-5 s, report_times: [1 s, 2 s, 3 s, 4.6 s]}
+    bed: {width: 0.25 m, length: 0.4 m, depth: 0.08 m, min_diameter: 8 mm, max_diameter: 16 mm, block_side: 0.05 m}
+    drive: {dt: 6e-5 s}
   smoke:
     wheel: {member_scale: 3}
     bed: {width: 0.2 m, length: 0.3 m, depth: 0.04 m, min_diameter: 8 mm, max_diameter: 16 mm, block_side: 0.05 m}
