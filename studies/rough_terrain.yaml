@@ -18,15 +18,22 @@ default_preset: default
 presets:
   paper: {}
   default:
-    # Laptop size (about 40 min on 2 cores): grains twice the paper's (8-16 mm), so the
-    # Rayleigh limit allows dt = 6e-5 s; a 0.25 m wide, 0.06 m deep bed just long enough
-    # for the wheel's travel; wheel members at twice the paper's spacing; the window is
-    # exactly two profile periods (PAPER.md §5's minimum) after 0.3 s of lead-in; the
-    # flat controls average 2 s. Slip and speed hold within 0.01 and 2 % at this dt
-    # (measured on the worst run, A 19.5 mm x 16.1 rad/m at slip 0.55).
+    # Laptop size, chosen from measured runs (1 thread each, 2026-12-12): grains twice the
+    # paper's (8-16 mm), so the Rayleigh limit (6.66e-5 s) allows dt = 6e-5 s, the same
+    # 0.45 of it as the paper's 3e-5 s on 4-8 mm; a bed 0.3 m wide (a 0.2 m bed put the
+    # wheel's edges against the frozen side band: drawbar pull spiked to 2.2 kN) and
+    # 0.08 m deep (5 large grains; flat drawbar pull at slip 0.05 fell from -0.1 N at
+    # 0.06 m to -2.6 N at 0.08 m and -6.1 N at 0.1 m, paper -11.0 N: depth is the knob that
+    # moves it most), just long enough for the travel; wheel members at twice the paper's
+    # size, keeping its member-to-grain ratio (flat slip 0.3: 18.1 vs 16.6 N at full
+    # resolution, within their errors). The window is exactly two profile periods (the
+    # paper's minimum) after 0.3 s of lead-in; the flat controls average the last 2 s.
+    # Tracking: every 1 ms sample of the slip within 0.02 (worst seen at this size 0.005;
+    # narrower beds strayed to 0.013, so the margin keeps a jolt from failing a run).
     wheel: {member_scale: 2}
-    bed: {width: 0.25 m, length: auto, depth: 0.06 m, min_diameter: 8 mm, max_diameter: 16 mm, block_side: 0.05 m}
-    drive: {rest: 0.2 s, ramp: 0.3 s, periods: 2, lead_in: 0.3 s, hold: 2.3 s, window: 2 s, dt: 6e-5 s}
+    bed: {width: 0.3 m, length: auto, depth: 0.08 m, min_diameter: 8 mm, max_diameter: 16 mm, block_side: 0.05 m}
+    drive: {rest: 0.2 s, ramp: 0.2 s, periods: 2, lead_in: 0.3 s, hold: 2.3 s, window: 2 s, dt: 6e-5 s,
+            slip_tolerance: 0.02}
   smoke:
     # the tool working end to end in about a minute: no physics is converged here
     wheel: {member_scale: 3}

@@ -14,14 +14,16 @@ default_preset: default
 presets:
   paper: {}
   default:
-    # Laptop size (a few minutes on 2 cores): 8-16 mm grains at dt = 6e-5 s, a 0.25 m x
-    # 0.5 m x 0.05 m bed, wheel members at twice the paper's spacing. The forward speed
-    # is 0.05 m/s, not the paper's 0.01: at 0.01 m/s grain-scale jolts on these coarse
-    # grains push the held speed 2.4 % off (measured), past the 2 % tracking tolerance,
-    # and a 16 s run costs 5x more.
-    wheel: {member_scale: 2}
-    bed: {width: 0.25 m, length: 0.5 m, depth: 0.05 m, min_diameter: 8 mm, max_diameter: 16 mm, block_side: 0.05 m}
-    drive: {forward_speed: 0.05 m/s, rest: 0.2 s, ramp: 0.3 s, hold: 2.5 s, window: 2 s, dt: 6e-5 s}
+    # Laptop size (about 10 min on 2 cores), chosen from measured runs: 8-16 mm grains at
+    # dt = 6e-5 s (0.45 of their Rayleigh limit, as the paper's 3e-5 s is of 4-8 mm), a
+    # 0.3 m x 0.75 m x 0.1 m bed, the paper's wheel resolution, 6 s of hold averaged over
+    # the last 4 s. The forward speed is 0.05 m/s, not the paper's 0.01: a P controller
+    # holds the speed within dt x force / mass, and at 0.01 m/s on these grains that was
+    # 2.4 % off and the slip 0.277 for 0.3 (measured): past the tolerances. Halving dt
+    # would halve the error at twice the cost; the paper's speed belongs to its preset.
+    wheel: {member_scale: 1}
+    bed: {width: 0.3 m, length: 0.75 m, depth: 0.1 m, min_diameter: 8 mm, max_diameter: 16 mm, block_side: 0.05 m}
+    drive: {forward_speed: 0.05 m/s, rest: 0.3 s, ramp: 0.5 s, hold: 6 s, window: 4 s, dt: 6e-5 s}
   smoke:
     wheel: {member_scale: 3}
     bed: {width: 0.2 m, length: 0.35 m, depth: 0.035 m, min_diameter: 8 mm, max_diameter: 16 mm, block_side: 0.05 m}

@@ -15,12 +15,12 @@ default_preset: default
 presets:
   paper: {}
   default:
-    # Laptop size (a few minutes on 2 cores): the paper's whole schedule (11 s) on 8-16 mm
-    # grains at dt = 6e-5 s, a 0.25 m x 0.4 m bed 0.08 m deep (the wheel sinks ~60 mm in
-    # 11 s at this grain size: measured), wheel members at twice the paper's spacing.
-    wheel: {member_scale: 2}
-    bed: {width: 0.25 m, length: 0.4 m, depth: 0.08 m, min_diameter: 8 mm, max_diameter: 16 mm, block_side: 0.05 m}
-    drive: {dt: 6e-5 s}
+    # Laptop size (about 10 min on 2 threads), chosen from measured runs: the paper's whole
+    # schedule, bed width and depth (the wheel sinks 74 mm in 11 s on these grains:
+    # a 0.1 m bed leaves too little free soil under it), a 0.5 m long bed, 8-16 mm grains,
+    # the paper's wheel resolution. dt = 3e-5 s: at 6e-5 s the P controller's steady spin
+    # error was 2.5 %, over the 2 % tolerance (1.2 % at 3e-5 s).
+    bed: {length: 0.5 m, min_diameter: 8 mm, max_diameter: 16 mm, block_side: 0.05 m}
   smoke:
     wheel: {member_scale: 3}
     bed: {width: 0.2 m, length: 0.3 m, depth: 0.04 m, min_diameter: 8 mm, max_diameter: 16 mm, block_side: 0.05 m}

@@ -48,8 +48,8 @@ std::vector<std::string> missing_runs(SqliteDb& db, const std::string& study, co
 void percent_change(SqliteDb& db, const ExportOptions& o, const std::string& study, std::ostream& out) {
   const TableFormat f = table_format(o.format);
   Statement q = db.prepare(
-      "SELECT slip, amplitude, wavenumber, drawbar_pull_pct, drawbar_pull_pct_se, torque_pct, torque_pct_se "
-      "FROM percent_change WHERE study = ? AND preset = ? ORDER BY slip, amplitude, wavenumber");
+      "SELECT slip, amplitude, wavenumber, drawbar_pull_pct, drawbar_pull_pct_se, torque_pct, torque_pct_se, "
+      "run_id, flat_run_id FROM percent_change WHERE study = ? AND preset = ? ORDER BY slip, amplitude, wavenumber");
   q.bind(1, study).bind(2, o.preset);
   struct Cell {
     double dp, dp_se, tq, tq_se;
@@ -58,7 +58,14 @@ void percent_change(SqliteDb& db, const ExportOptions& o, const std::string& stu
   std::set<double> amplitudes, wavenumbers;
   for (Statement& row : q.rows()) {
     const double a = column(row, 1), w = column(row, 2);
-    by_slip[column(row, 0)][{a, w}] = {column(row, 3), column(row, 4), column(row, 5), column(row, 6)};
+    // one rough run and one flat control per cell, or the table would be a guess
+    auto [cell, fresh] = by_slip[column(row, 0)].try_emplace({a, w}, Cell{column(row, 3), column(row, 4),
+                                                                          column(row, 5), column(row, 6)});
+    if (!fresh)
+      throw std::runtime_error(fmt::format(
+          "two comparisons for slip {} A {} m ω_p {} rad/m (runs {} against {}, and another): the study has more "
+          "than one run or flat control for that cell; give them different studies or presets", column(row, 0),
+          a, w, row.column_text(7), row.column_text(8)));
     amplitudes.insert(a);
     wavenumbers.insert(w);
   }

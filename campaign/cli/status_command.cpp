@@ -17,42 +17,54 @@ struct StatusOptions {
   std::string study, db = kDefaultDatabase;
 };
 
+// Counts by status of one preset's runs: from the study file when given one (so runs
+// not yet registered count as pending), else from what the database holds.
 int status(const StatusOptions& o, const CliStreams& io) {
   if (!std::filesystem::exists(o.db)) {
     fmt::print(io.err, "campaign status: no database {} (pass --db)\n", o.db);
     return 2;
   }
-  // a study file or a study's name
-  std::string name = o.study;
-  if (std::filesystem::is_regular_file(o.study)) {
-    const std::optional<Study> s = load_study_or_report("status", o.study, "", io.err);
-    if (!s) return 2;
-    name = s->name;
-  }
   SqliteDb db = SqliteDb::open(o.db, OpenMode::ReadOnly);
-  Statement q = db.prepare(
-      "SELECT m.preset, r.status, COUNT(*), SUM(COALESCE(r.wall_seconds, 0)) FROM study_runs m "
-      "JOIN runs r ON r.id = m.run_id WHERE m.study = ? GROUP BY m.preset, r.status ORDER BY m.preset, r.status");
-  q.bind(1, name);
-  std::map<std::string, std::map<std::string, std::pair<long, double>>> counts;
-  for (Statement& row : q.rows())
-    counts[row.column_text(0)][row.column_text(1)] = {row.column_int64(2), row.column_double(3)};
-  if (counts.empty()) {
+  std::string name = o.study;
+  std::map<std::string, std::vector<std::pair<std::string, std::string>>> runs;  // preset -> (id, label)
+  if (std::filesystem::is_regular_file(o.study)) {
+    const std::optional<Study> first = load_study_or_report("status", o.study, "", io.err);
+    if (!first) return 2;
+    name = first->name;
+    for (const std::string& preset : first->presets.empty() ? std::vector<std::string>{first->preset}
+                                                            : first->presets) {
+      const std::optional<Study> s = load_study_or_report("status", o.study, preset, io.err);
+      if (!s) return 2;
+      for (const StudyRun& r : s->runs) runs[preset].emplace_back(r.id, r.label);
+    }
+  } else {
+    Statement q = db.prepare("SELECT preset, run_id, label FROM study_runs WHERE study = ? ORDER BY preset, position");
+    q.bind(1, name);
+    for (Statement& row : q.rows()) runs[row.column_text(0)].emplace_back(row.column_text(1), row.column_text(2));
+  }
+  if (runs.empty()) {
     fmt::print(io.out, "study {}: nothing recorded in {}\n", name, o.db);
     return 0;
   }
-  for (const auto& [preset, by] : counts) {
-    const auto n = [&by](const char* s) { return by.count(s) ? by.at(s).first : 0L; };
-    const double wall = by.count("done") ? by.at("done").second : 0.0;
-    fmt::print(io.out, "study {} preset {}: {} done ({:.1f} min of runs), {} failed, {} interrupted, {} running, "
-                       "{} pending\n",
-               name, preset, n("done"), wall / 60, n("failed"), n("interrupted"), n("running"), n("pending"));
-    Statement f = db.prepare(
-        "SELECT r.id, m.label, r.error FROM study_runs m JOIN runs r ON r.id = m.run_id "
-        "WHERE m.study = ? AND m.preset = ? AND r.status IN ('failed', 'interrupted') ORDER BY m.position");
-    f.bind(1, name).bind(2, preset);
-    for (Statement& row : f.rows())
-      fmt::print(io.out, "  {} {}: {}\n", row.column_text(0), row.column_text(1), row.column_text(2));
+  Statement q = db.prepare("SELECT status, COALESCE(error, ''), COALESCE(wall_seconds, 0) FROM runs WHERE id = ?");
+  for (const auto& [preset, list] : runs) {
+    std::map<std::string, int> count;
+    double wall = 0;
+    std::vector<std::string> problems;
+    for (const auto& [id, label] : list) {
+      q.reset();
+      q.bind(1, id);
+      const std::string st = q.step() ? q.column_text(0) : "pending";
+      ++count[st];
+      if (st == "done") wall += q.column_double(2);
+      if (st == "failed" || st == "interrupted")
+        problems.push_back(fmt::format("  {} {} [{}]: {}", id, label, st, q.column_text(1)));
+    }
+    fmt::print(io.out, "study {} preset {}: {} runs: {} done ({:.1f} min of runs), {} failed, {} interrupted, "
+                       "{} running, {} pending\n",
+               name, preset, list.size(), count["done"], wall / 60, count["failed"], count["interrupted"],
+               count["running"], count["pending"]);
+    for (const std::string& p : problems) fmt::print(io.out, "{}\n", p);
   }
   return 0;
 }

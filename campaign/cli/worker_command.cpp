@@ -32,17 +32,22 @@ struct WorkerOptions {
 };
 
 int run_worker(const WorkerOptions& o, const CliStreams& io) {
-  std::signal(SIGTERM, on_stop_signal);
-  std::signal(SIGINT, on_stop_signal);
+  // a worker whose coordinator died writes into a pipe nobody reads: that must not
+  // kill it before it has written its checkpoint and outcome
+  std::signal(SIGPIPE, SIG_IGN);
   const auto log = [&io](const std::string& line) {
     fmt::print(io.out, "{}\n", line);
     io.out.flush();
   };
   const SceneFile s = load_scene_file(o.scene);
+  // a bed job keeps the default signals: killing it is safe (the bed is written to a
+  // temp file and renamed), and it has no checkpoint to write
   if (o.kind == "bed") {
     obtain_bed(s, o.bed_cache, o.threads, log);
     return 0;
   }
+  std::signal(SIGTERM, on_stop_signal);
+  std::signal(SIGINT, on_stop_signal);
   // one process per run at a time: a worker of an earlier coordinator may still be
   // writing its checkpoint; wait for it rather than race it
   std::filesystem::create_directories(o.run_dir);
@@ -50,6 +55,11 @@ int run_worker(const WorkerOptions& o, const CliStreams& io) {
   const int lock = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (lock < 0 || ::flock(lock, LOCK_EX) != 0) throw std::runtime_error("cannot lock " + lock_path);
   const std::filesystem::path outcome_path = std::filesystem::path(o.run_dir) / "outcome.yaml";
+  // an earlier worker may have finished this run after its coordinator died: keep that
+  if (std::filesystem::exists(outcome_path) && read_outcome(outcome_path).status == "done") {
+    log("outcome: done (by an earlier worker; kept)");
+    return 0;
+  }
   std::filesystem::remove(outcome_path);
 
   RunOutcome outcome;
@@ -58,7 +68,8 @@ int run_worker(const WorkerOptions& o, const CliStreams& io) {
     RunSceneOptions run;
     run.run_dir = o.run_dir;
     run.threads = o.threads;
-    run.fingerprint = o.id;
+    // bit-identical continuation needs the same thread count (summation order)
+    run.fingerprint = o.id + " threads=" + std::to_string(o.threads);
     run.checkpoint_interval = o.checkpoint_interval;
     double last = -1.0;
     run.progress = [&](double t, double total) {
@@ -78,12 +89,13 @@ int run_worker(const WorkerOptions& o, const CliStreams& io) {
       outcome.error = "stopped by a signal at t = " + std::to_string(r.simulated_time) + " s (checkpoint written)";
     }
     if (s.write_series) outcome.series_file = (std::filesystem::path(o.run_dir) / "series.h5").string();
-    log("tracking: " + r.tracking_message);
   } catch (const std::exception& e) {
     outcome.status = "failed";
     outcome.error = e.what();
   }
-  write_outcome(outcome_path, outcome);
+  outcome.threads = o.threads;
+  write_outcome(outcome_path, outcome);  // first: the log line below may fail on a dead pipe
+  log("tracking: " + outcome.tracking_message);
   log("outcome: " + outcome.status + (outcome.error.empty() ? "" : ": " + outcome.error));
   return outcome.status == "done" ? 0 : 3;
 }

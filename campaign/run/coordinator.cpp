@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sys/file.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -43,6 +44,7 @@ struct Child {
   size_t run = 0;  // index into the study's runs (the bed job: a run that needs the bed)
   double started = 0.0, sim_time = 0.0, total_time = 0.0;
   bool timed_out = false;
+  double term_sent = 0.0;  // when SIGTERM went out (timeout): SIGKILL after a grace period
   std::ofstream log;
   std::string partial;
 };
@@ -60,8 +62,22 @@ class Coordinator {
       fmt::print(err_, "campaign: warning: {} workers x {} threads exceed the {} cores; OpenMP's spinning "
                        "barriers make oversubscribed runs many times slower\n", jobs_, threads_, cores);
     tty_ = o.force_tty || (!o.force_quiet && isatty(STDOUT_FILENO));
-    exe_ = o.executable.empty() ? std::filesystem::read_symlink("/proc/self/exe") : o.executable;
+    // /proc/self/exe is this very binary even if the file is rebuilt meanwhile, so
+    // every worker of a campaign runs the coordinator's engine
+    exe_ = o.executable.empty() ? std::filesystem::path("/proc/self/exe") : o.executable;
+    // one coordinator per work folder: two would start the same runs twice
+    std::filesystem::create_directories(o.work_dir);
+    const std::string lock = (o.work_dir / "coordinator.lock").string();
+    lock_fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (lock_fd_ < 0 || ::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0)
+      throw std::runtime_error("another `campaign run` is using " + o.work_dir.string() + " (lock " + lock +
+                               "); wait for it, or give this one its own --work-dir");
   }
+  ~Coordinator() {
+    if (lock_fd_ >= 0) ::close(lock_fd_);
+  }
+  Coordinator(const Coordinator&) = delete;
+  Coordinator& operator=(const Coordinator&) = delete;
 
   int run() {
     std::signal(SIGINT, on_coordinator_signal);
@@ -75,6 +91,7 @@ class Coordinator {
     last_status_ = now();
     while (!queue_.empty() || !children_.empty()) {
       if (g_signal.load() && !stopping_) stop_all();
+      if (stopping_ && g_signal.load() && second_signal()) kill_all();
       if (!stopping_) start_jobs();
       if (children_.empty()) break;  // nothing runnable (a failed bed left its runs)
       pump(500);
@@ -109,6 +126,17 @@ class Coordinator {
       else if (status == "failed" && !o_.retry_failed) ++failed_;
       else queue_.push_back(i);
     }
+    // beds cached by earlier campaigns (or other studies) are recorded too
+    for (const auto& [key, run] : study_beds(study_)) {
+      if (!bed_ready(run->scene) || store_.has_bed(key)) continue;
+      record_bed(*run);
+    }
+  }
+
+  void record_bed(const StudyRun& r) {
+    const std::filesystem::path file = bed_path(beds_dir(), r.scene);
+    const terra::LoadedBed bed = terra::load_bed(file.string());
+    store_.record_bed(r.bed_key, bed.key_text, file.string(), bed.bed.figures);
   }
 
   std::filesystem::path beds_dir() const { return o_.work_dir / "beds"; }
@@ -135,7 +163,12 @@ class Coordinator {
     const std::filesystem::path dir = is_bed ? beds_dir() : run_dir(o_, r.id);
     std::filesystem::create_directories(dir);
     const std::filesystem::path scene = (is_bed ? dir / (r.bed_key + ".scene.yaml") : dir / "scene.yaml");
-    std::ofstream(scene) << resolved_scene_yaml(r.scene);
+    {
+      // temp file and rename: another campaign's bed job may be reading the old one
+      const std::filesystem::path tmp = scene.string() + "." + std::to_string(getpid());
+      std::ofstream(tmp) << resolved_scene_yaml(r.scene);
+      std::filesystem::rename(tmp, scene);
+    }
     std::vector<std::string> args = {exe_.string(), "worker", is_bed ? "bed" : "run", scene.string(),
                                      "--bed-cache", beds_dir().string(), "-j", std::to_string(threads_)};
     if (!is_bed) {
@@ -202,10 +235,13 @@ class Coordinator {
   void reap() {
     for (auto it = children_.begin(); it != children_.end();) {
       Child& c = *it;
-      if (o_.timeout > 0 && !c.is_bed && !c.timed_out && now() - c.started > o_.timeout) {
-        kill(c.pid, SIGKILL);
+      // timeout: SIGTERM (the run checkpoints), SIGKILL if it has not gone 30 s later
+      if (o_.timeout > 0 && !c.timed_out && now() - c.started > o_.timeout) {
+        kill(c.pid, SIGTERM);
         c.timed_out = true;
+        c.term_sent = now();
       }
+      if (c.timed_out && now() - c.term_sent > 30.0) kill(c.pid, SIGKILL);
       int wstatus = 0;
       if (waitpid(c.pid, &wstatus, WNOHANG) != c.pid) {
         ++it;
@@ -213,7 +249,19 @@ class Coordinator {
       }
       pump_rest(c);
       close(c.fd);
-      finish(c, wstatus);
+      try {
+        finish(c, wstatus);
+      } catch (const std::exception& e) {
+        // one bad outcome must not stop the campaign (nor leave the run 'running')
+        const StudyRun& r = study_.runs[c.run];
+        event(fmt::format("{} {}: could not record its end: {}", c.is_bed ? "bed" : "run",
+                          c.is_bed ? r.bed_key : r.id, e.what()));
+        if (!c.is_bed) {
+          store_.record_failure(r.id, "failed", std::string("could not record the outcome: ") + e.what(),
+                                now() - c.started);
+          ++failed_;
+        }
+      }
       it = children_.erase(it);
     }
   }
@@ -231,10 +279,8 @@ class Coordinator {
     if (c.is_bed) {
       building_.erase(r.bed_key);
       if (bed_ready(r.scene)) {
-        const terra::LoadedBed bed = terra::load_bed(bed_path(beds_dir(), r.scene).string());
-        store_.record_bed(r.bed_key, bed.key_text, bed_path(beds_dir(), r.scene).string(), bed.bed.figures);
-        event(fmt::format("bed {}: built, {} spheres in {:.0f} s", r.bed_key, bed.bed.figures.particles,
-                          now() - c.started));
+        record_bed(r);
+        event(fmt::format("bed {}: built in {:.0f} s", r.bed_key, now() - c.started));
       } else if (!stopping_) {
         // every run that needs this bed fails with the reason; the others go on
         failed_beds_.insert(r.bed_key);
@@ -245,7 +291,7 @@ class Coordinator {
             ++q;
             continue;
           }
-          store_.record_failure(study_.runs[*q].id, "failed", reason);
+          store_.record_failure(study_.runs[*q].id, "failed", reason, 0.0);
           ++failed_;
           q = queue_.erase(q);
         }
@@ -255,10 +301,12 @@ class Coordinator {
     }
     const std::filesystem::path outcome_file = run_dir(o_, r.id) / "outcome.yaml";
     const std::string log = (run_dir(o_, r.id) / "log.txt").string();
+    const double wall = now() - c.started;
     std::optional<RunOutcome> outcome;
-    if (!c.timed_out && std::filesystem::exists(outcome_file)) outcome = read_outcome(outcome_file);
+    if (std::filesystem::exists(outcome_file)) outcome = read_outcome(outcome_file);
+    if (outcome && c.timed_out && outcome->status == "interrupted") outcome.reset();  // a timeout is a failure
     if (outcome && (outcome->status == "done" || outcome->status == "failed")) {
-      store_.record_outcome(r.id, *outcome, threads_);
+      store_.record_outcome(r.id, *outcome, wall);
       if (outcome->status == "done") {
         ++done_;
         done_sim_ += outcome->simulated_time;
@@ -271,25 +319,42 @@ class Coordinator {
         event(fmt::format("run {} FAILED: {} (log: {})", r.id, outcome->error, log));
       }
     } else if (outcome && outcome->status == "interrupted") {
-      store_.record_failure(r.id, "interrupted", outcome->error);
+      store_.record_failure(r.id, "interrupted", outcome->error, wall);
       ++interrupted_;
       queue_.push_back(c.run);  // resumed by the next `campaign run`
       event(fmt::format("run {} interrupted at t = {:.3f} s; checkpoint kept", r.id, c.sim_time));
+    } else if (!c.timed_out && WIFSIGNALED(wstatus) && killed_by_someone(WTERMSIG(wstatus)) &&
+               ++kills_[c.run] <= kMaxKills) {
+      // killed from outside (kill -9, OOM killer, Ctrl-C before its handler was up): not
+      // the run's fault; it goes back in the queue and resumes from its last checkpoint
+      store_.record_failure(r.id, "interrupted", fmt::format("the worker {} at t = {:.3f} s", how, c.sim_time), wall);
+      ++interrupted_;
+      queue_.push_back(c.run);
+      event(fmt::format("run {} interrupted: the worker {}; it will resume from its last checkpoint", r.id, how));
     } else {
       const std::string reason =
           c.timed_out ? fmt::format("timeout: stopped after {:.0f} s (--timeout {})", now() - c.started, o_.timeout)
                       : fmt::format("the worker {} without an outcome (log: {})", how, log);
-      store_.record_failure(r.id, "failed", reason);
+      store_.record_failure(r.id, "failed", reason, wall);
       ++failed_;
       event(fmt::format("run {} FAILED: {}", r.id, reason));
     }
   }
 
+  static bool killed_by_someone(int sig) { return sig == SIGKILL || sig == SIGTERM || sig == SIGINT; }
+
   void stop_all() {
     stopping_ = true;
-    event(fmt::format("signal {}: stopping; the running runs write checkpoints", g_signal.load()));
+    event(fmt::format("signal {}: stopping; the running runs write checkpoints (a second signal kills them)",
+                      g_signal.load()));
+    g_signal.store(0);
     for (const Child& c : children_) kill(c.pid, SIGTERM);
     // the queue stays as it is: `campaign run` again resumes it
+  }
+  bool second_signal() { return g_signal.exchange(0) != 0; }
+  void kill_all() {
+    event("second signal: killing the workers (their last periodic checkpoints remain)");
+    for (const Child& c : children_) kill(c.pid, SIGKILL);
   }
 
   void event(const std::string& line) {
@@ -345,6 +410,9 @@ class Coordinator {
   std::vector<Child> children_;
   std::set<std::string> building_, failed_beds_;
   int done_ = 0, failed_ = 0, interrupted_ = 0;
+  int lock_fd_ = -1;
+  static constexpr int kMaxKills = 3;  // a run killed more often than this in one campaign fails
+  std::map<size_t, int> kills_;
   double done_sim_ = 0, done_wall_ = 0, last_status_ = 0;
 };
 

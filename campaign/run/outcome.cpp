@@ -6,10 +6,18 @@
 #include <fstream>
 #include <stdexcept>
 
+#include <dem/version.hpp>
+#include <unistd.h>
+#include <wheelsoil/version.hpp>
+
 namespace campaign {
 
 RunOutcome outcome_of(const terra::WheelTestResult& r, const terra::WheelTestParams& p) {
   RunOutcome o;
+  o.engine_version = dem::kEngineVersion;
+  o.git_commit = wheelsoil::kGitCommit;
+  char host[256] = {};
+  if (gethostname(host, sizeof host - 1) == 0) o.host = host;
   o.status = r.completed && r.tracking_ok ? "done" : "failed";
   if (!r.completed) o.error = "stopped at t = " + std::to_string(r.simulated_time) + " s: " + r.status.message;
   else if (!r.tracking_ok) o.error = "controllers did not hold the drive: " + r.tracking_message;
@@ -56,6 +64,10 @@ void write_outcome(const std::filesystem::path& path, const RunOutcome& o) {
   e << YAML::Key << "tracking_message" << YAML::Value << o.tracking_message;
   e << YAML::Key << "resumed_from_step" << YAML::Value << o.resumed_from_step;
   e << YAML::Key << "series_file" << YAML::Value << o.series_file;
+  e << YAML::Key << "engine_version" << YAML::Value << o.engine_version;
+  e << YAML::Key << "git_commit" << YAML::Value << o.git_commit;
+  e << YAML::Key << "host" << YAML::Value << o.host;
+  e << YAML::Key << "threads" << YAML::Value << o.threads;
   e << YAML::Key << "metrics" << YAML::Value << YAML::BeginMap;
   for (const auto& [q, stats] : o.metrics) {
     e << YAML::Key << q << YAML::Value << YAML::BeginMap;
@@ -96,6 +108,10 @@ RunOutcome read_outcome(const std::filesystem::path& path) {
     o.tracking_message = n["tracking_message"].as<std::string>("");
     o.resumed_from_step = n["resumed_from_step"].as<std::int64_t>(0);
     o.series_file = n["series_file"].as<std::string>("");
+    o.engine_version = n["engine_version"].as<std::string>("");
+    o.git_commit = n["git_commit"].as<std::string>("");
+    o.host = n["host"].as<std::string>("");
+    o.threads = n["threads"].as<int>(0);
     for (const auto& q : n["metrics"])
       for (const auto& st : q.second)
         o.metrics[q.first.as<std::string>()][st.first.as<std::string>()] =

@@ -22,6 +22,9 @@ struct RunOutcome {
   std::string tracking_message;
   std::int64_t resumed_from_step = 0;
   std::string series_file;
+  // provenance: the worker's own build, host and threads
+  std::string engine_version, git_commit, host;
+  int threads = 0;
   // quantity -> statistic -> value (mean, std_error, stddev, min, p05 ... max, samples)
   std::map<std::string, std::map<std::string, double>> metrics;
 };

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "terra/bed_file.hpp"
+#include "terra/checkpoint_file.hpp"
 
 namespace campaign {
 
@@ -68,14 +69,24 @@ terra::WheelTestResult run_scene(const SceneFile& s, const terra::SoilBed& bed, 
     outputs.snapshot_dir = o.run_dir / "snapshots";
     outputs.snapshot_interval = s.snapshot_interval;
   }
-  if (o.checkpoint_interval > 0) {
+  if (!o.fingerprint.empty()) {
+    // always a path: a stop writes a checkpoint even when periodic ones are off (interval 0)
     outputs.checkpoint = o.run_dir / "checkpoint.h5";
     outputs.checkpoint_fingerprint = o.fingerprint;
-    outputs.checkpoint_interval_wall = o.checkpoint_interval;
+    outputs.checkpoint_interval_wall = o.checkpoint_interval > 0 ? o.checkpoint_interval : 1e300;
   }
   outputs.progress = o.progress;
   outputs.stop_requested = o.stop_requested;
-  return terra::run_wheel_test(bed, wheel, s.drive, o.threads, outputs);
+  try {
+    return terra::run_wheel_test(bed, wheel, s.drive, o.threads, outputs);
+  } catch (const terra::CheckpointError& e) {
+    // a checkpoint of another run, thread count or output set-up cannot be continued
+    // bit for bit: start this run afresh instead
+    if (!outputs.checkpoint || !std::filesystem::exists(*outputs.checkpoint)) throw;
+    if (o.progress) o.progress(0.0, s.drive.rest_time + s.drive.ramp_time + s.drive.hold_time);
+    std::filesystem::remove(*outputs.checkpoint);
+    return terra::run_wheel_test(bed, wheel, s.drive, o.threads, outputs);
+  }
 }
 
 }  // namespace campaign

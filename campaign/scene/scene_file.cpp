@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "study/units.hpp"
+#include "terra/bed_file.hpp"
 
 namespace campaign {
 
@@ -236,9 +237,35 @@ std::string hash_hex(std::string_view text) {
   return buf;
 }
 
+namespace {
+
+void law_fields(std::string& text, const std::string& name, const dem::ContactLaw& l) {
+  text += name + "=kn " + exact(l.kn) + " kt " + exact(l.kt) + " cn " + exact(l.cn) + " ct " + exact(l.ct) +
+          " mu_c " + exact(l.mu_c) + " mu_r " + exact(l.mu_r) + " kc " + exact(l.kc) + " damping " +
+          std::to_string(static_cast<int>(l.damping)) + " e " + exact(l.restitution) + "\n";
+}
+
+}  // namespace
+
 std::string run_key_text(const SceneFile& s) {
   std::string text;
   for (const auto& [key, value] : physics_fields(s)) text += key + "=" + value + "\n";
+  // and what the file cannot set but the physics depends on: the bed's whole key (engine
+  // version, materials, laws, settle criteria), the wheel's geometry, the experiment's constants
+  std::istringstream bed(terra::bed_key_text(s.block, s.bed));
+  for (std::string line; std::getline(bed, line);) text += "soil." + line + "\n";
+  const terra::WheelParams& w = s.wheel;
+  text += "wheel.geometry=r " + exact(w.radius) + " width " + exact(w.width) + " tread_d " + exact(w.tread_diameter) +
+          " grouser_d " + exact(w.grouser_diameter) + " profile " + std::to_string(static_cast<int>(w.profile)) +
+          " tread_r " + exact(w.tread_radius) + " grousers " + std::to_string(w.grouser_count) + " h " +
+          exact(w.grouser_height) + " closed " + std::to_string(w.closed_sides) + " lip " + exact(w.sidewall_height) +
+          " spacing " + exact(w.spacing_fraction) + " packing " + std::to_string(static_cast<int>(w.tread_packing)) +
+          " layers " + std::to_string(w.grouser_layers) + " phase " + exact(w.grouser_phase) + "\n";
+  const terra::WheelTestParams& d = s.drive;
+  law_fields(text, "drive.wheel_soil", d.wheel_soil);
+  law_fields(text, "drive.soil_soil", d.soil_soil);
+  text += "drive.start_x=" + exact(d.start_x) + "\ndrive.drop_gap=" + exact(d.drop_gap) +
+          "\ndrive.max_rayleigh_fraction=" + exact(d.max_rayleigh_fraction) + "\n";
   return text;
 }
 

@@ -57,7 +57,9 @@ SceneFile load_scene(const YamlNode& root);
 // Every field that changes the run's physics, as "section.key" and its exact text
 // (doubles printed with 17 digits), in a fixed order. Outputs are not in it.
 std::vector<std::pair<std::string, std::string>> physics_fields(const SceneFile& s);
-// "key=value" lines of physics_fields: what the run id hashes (print it to see why two ids differ).
+// What the run id hashes (print it to see why two ids differ): "key=value" lines of
+// physics_fields, then of what a file cannot set but the physics depends on (the bed's
+// key text with the engine version, the wheel geometry, the contact laws).
 std::string run_key_text(const SceneFile& s);
 std::string run_id(const SceneFile& s);  // 16 hex digits
 // The physics fields as one canonical JSON object (keys in physics_fields order).

@@ -5,8 +5,6 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <dem/version.hpp>
-#include <wheelsoil/version.hpp>
 
 #include "store/schema.hpp"
 
@@ -116,7 +114,7 @@ void CampaignStore::mark_running(const std::string& id, int threads) {
       .bind(1, now_seconds()).bind(2, host_name()).bind(3, threads).bind(4, id).run();
 }
 
-void CampaignStore::record_outcome(const std::string& id, const RunOutcome& o, int threads) {
+void CampaignStore::record_outcome(const std::string& id, const RunOutcome& o, double attempt_wall) {
   Transaction t(db_);
   db_.prepare("DELETE FROM metrics WHERE run_id = ?").bind(1, id).run();
   Statement m = db_.prepare("INSERT INTO metrics(run_id, quantity, statistic, value) VALUES(?,?,?,?)");
@@ -128,24 +126,33 @@ void CampaignStore::record_outcome(const std::string& id, const RunOutcome& o, i
       else m.bind(4, nullptr);
       m.run();
     }
-  // wall time adds up over the attempts a resumed run took
-  db_.prepare(
-         "UPDATE runs SET status = ?, error = ?, finished_at = ?, wall_seconds = COALESCE(wall_seconds, 0) + ?, "
-         "simulated_time = ?, threads = ?, host = ?, engine_version = ?, git_commit = ?, effects = ?, "
-         "soil_particles = ?, wheel_members = ?, escaped_grains = ?, window_start = ?, window_end = ?, "
-         "tracking_ok = ?, tracking_message = ?, resumed_from_step = ?, series_file = ? WHERE id = ?")
-      .bind(1, o.status).bind(2, o.error.empty() ? std::string_view() : std::string_view(o.error))
-      .bind(3, now_seconds()).bind(4, o.wall_seconds).bind(5, o.simulated_time).bind(6, threads)
-      .bind(7, host_name()).bind(8, dem::kEngineVersion).bind(9, wheelsoil::kGitCommit).bind(10, o.effects)
-      .bind(11, o.soil_particles).bind(12, o.wheel_members).bind(13, o.escaped_grains).bind(14, o.window_start)
-      .bind(15, o.window_end).bind(16, o.tracking_ok ? 1 : 0).bind(17, o.tracking_message)
-      .bind(18, o.resumed_from_step).bind(19, o.series_file).bind(20, id).run();
+  const auto text_or_null = [](Statement& st, int k, const std::string& v) -> Statement& {
+    return v.empty() ? st.bind(k, nullptr) : st.bind(k, v);
+  };
+  Statement u = db_.prepare(
+      "UPDATE runs SET status = ?, error = ?, finished_at = ?, wall_seconds = COALESCE(wall_seconds, 0) + ?, "
+      "simulated_time = ?, threads = ?, host = ?, engine_version = ?, git_commit = ?, effects = ?, "
+      "soil_particles = ?, wheel_members = ?, escaped_grains = ?, window_start = ?, window_end = ?, "
+      "tracking_ok = ?, tracking_message = ?, resumed_from_step = ?, series_file = ? WHERE id = ?");
+  u.bind(1, o.status);
+  text_or_null(u, 2, o.error);
+  u.bind(3, now_seconds()).bind(4, attempt_wall).bind(5, o.simulated_time).bind(6, o.threads);
+  text_or_null(u, 7, o.host.empty() ? host_name() : o.host);
+  text_or_null(u, 8, o.engine_version);
+  text_or_null(u, 9, o.git_commit);
+  u.bind(10, o.effects).bind(11, o.soil_particles).bind(12, o.wheel_members).bind(13, o.escaped_grains)
+      .bind(14, o.window_start).bind(15, o.window_end).bind(16, o.tracking_ok ? 1 : 0).bind(17, o.tracking_message)
+      .bind(18, o.resumed_from_step);
+  text_or_null(u, 19, o.series_file);
+  u.bind(20, id).run();
   t.commit();
 }
 
-void CampaignStore::record_failure(const std::string& id, const std::string& status, const std::string& error) {
-  db_.prepare("UPDATE runs SET status = ?, error = ?, finished_at = ? WHERE id = ?")
-      .bind(1, status).bind(2, error).bind(3, now_seconds()).bind(4, id).run();
+void CampaignStore::record_failure(const std::string& id, const std::string& status, const std::string& error,
+                                   double attempt_wall) {
+  db_.prepare("UPDATE runs SET status = ?, error = ?, finished_at = ?, "
+              "wall_seconds = COALESCE(wall_seconds, 0) + ? WHERE id = ?")
+      .bind(1, status).bind(2, error).bind(3, now_seconds()).bind(4, attempt_wall).bind(5, id).run();
 }
 
 }  // namespace campaign

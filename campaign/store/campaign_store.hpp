@@ -41,8 +41,10 @@ class CampaignStore {
 
   void mark_running(const std::string& id, int threads);
   // "Done" is the run's metrics and its status committed together, or nothing.
-  void record_outcome(const std::string& id, const RunOutcome& outcome, int threads);
-  void record_failure(const std::string& id, const std::string& status, const std::string& error);
+  // attempt_wall: this attempt's wall seconds, added to the run's total.
+  void record_outcome(const std::string& id, const RunOutcome& outcome, double attempt_wall);
+  void record_failure(const std::string& id, const std::string& status, const std::string& error,
+                      double attempt_wall);
 
   SqliteDb& db() { return db_; }
 

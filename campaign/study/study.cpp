@@ -1,5 +1,6 @@
 #include "study/study.hpp"
 
+#include <algorithm>
 #include <map>
 #include <memory>
 
@@ -64,7 +65,7 @@ Overrides dotted_layer(const YamlNode& map) {
 
 // The scene of base <- layers, read by the same code as a scene file, so every
 // value keeps its own line and column.
-SceneFile resolve(const YamlNode& where, const Overrides& merged) {
+SceneFile resolve_scene(const YamlNode& where, const Overrides& merged) {
   std::map<std::string, YAML::Node> sections;
   YAML::Node root(YAML::NodeType::Map);
   for (const auto& [path, value] : merged) {
@@ -82,6 +83,20 @@ SceneFile resolve(const YamlNode& where, const Overrides& merged) {
   const YamlNode scene(root, std::make_shared<const std::string>(where.file()), "",
                        YAML::Mark());
   return load_scene(scene);
+}
+
+// resolve_scene, with errors that a check across keys raised on a section or the
+// root (which a study assembles, so it has no line) placed at `where`, and every
+// error saying which run it is about.
+SceneFile resolve(const YamlNode& where, const Overrides& merged, const std::string& run = "") {
+  try {
+    return resolve_scene(where, merged);
+  } catch (const YamlError& e) {
+    const bool unplaced = e.line() <= 1 && e.column() <= 1;
+    const std::string context = run.empty() ? "" : " (run " + run + ")";
+    throw YamlError(e.file(), unplaced ? where.line() : e.line(), unplaced ? where.column() : e.column(),
+                    e.message() + context);
+  }
 }
 
 Overrides merge(Overrides base, const Overrides& layer) {
@@ -145,11 +160,35 @@ std::vector<Combination> combinations(const YamlNode& block) {
   return out;
 }
 
-// Does replacing the run's values by the exclude entry's leave the run unchanged?
-bool excluded(const YamlNode& where, const Overrides& run, const std::string& id, const YamlNode& excludes) {
+std::optional<std::string> field(const SceneFile& s, const std::string& path) {
+  for (const auto& [key, value] : physics_fields(s))
+    if (key == path) return value;
+  return std::nullopt;
+}
+
+// An exclude entry matches a run when the run sets every key of the entry (in its
+// base, preset, block or row) to the same value, compared after units are resolved.
+bool excluded(const YamlNode& where, const Overrides& run, const SceneFile& scene, const YamlNode& excludes) {
   if (!excludes.is_sequence()) excludes.fail("expected a list of maps of scene values");
-  for (const YamlNode& entry : excludes.items())
-    if (run_id(resolve(where, merge(run, dotted_layer(entry)))) == id) return true;
+  for (const YamlNode& entry : excludes.items()) {
+    bool all = true;
+    for (const auto& [path, value] : dotted_layer(entry)) {
+      const auto mine = std::find_if(run.begin(), run.end(), [&](const auto& kv) { return kv.first == path; });
+      if (mine == run.end() || mine->second.is_null()) {
+        all = false;
+      } else if (const auto resolved = field(scene, path)) {
+        try {
+          all = field(resolve(where, merge(run, {{path, value}})), path) == resolved;
+        } catch (const YamlError&) {
+          all = false;  // the entry's value cannot stand in this run: it is not this run
+        }
+      } else {
+        all = mine->second.as<std::string>() == value.as<std::string>();  // not a physics field
+      }
+      if (!all) break;
+    }
+    if (all) return true;
+  }
   return false;
 }
 
@@ -198,7 +237,7 @@ Study load_study(const std::filesystem::path& path, const std::optional<std::str
   }
   const std::optional<YamlNode> global_exclude = root.find("exclude");
   if (blocks.empty()) {
-    const SceneFile s = resolve(root.at("scene"), scene);
+    const SceneFile s = resolve(root.at("scene"), scene, "of preset " + study.preset);
     study.runs.push_back({run_id(s), "", {}, s, terra::bed_key(s.block, s.bed)});
     return study;
   }
@@ -208,10 +247,12 @@ Study load_study(const std::filesystem::path& path, const std::optional<std::str
     const Overrides constants = block.has("set") ? dotted_layer(block.at("set")) : Overrides{};
     for (const Combination& c : combinations(block)) {
       const Overrides run = merge(merge(scene, constants), c.values);
-      const SceneFile s = resolve(block, run);
+      std::string label;
+      for (const auto& [k, v] : c.written) label += (label.empty() ? "" : " ") + k + "=" + v;
+      const SceneFile s = resolve(block, run, "'" + label + "' of preset " + study.preset);
       const std::string id = run_id(s);
-      if ((block.has("exclude") && excluded(block, run, id, block.at("exclude"))) ||
-          (global_exclude && excluded(block, run, id, *global_exclude)))
+      if ((block.has("exclude") && excluded(block, run, s, block.at("exclude"))) ||
+          (global_exclude && excluded(block, run, s, *global_exclude)))
         continue;
       bool duplicate = false;
       for (const StudyRun& r : study.runs) duplicate = duplicate || r.id == id;
@@ -219,8 +260,6 @@ Study load_study(const std::filesystem::path& path, const std::optional<std::str
         ++study.merged_duplicates;
         continue;
       }
-      std::string label;
-      for (const auto& [k, v] : c.written) label += (label.empty() ? "" : " ") + k + "=" + v;
       study.runs.push_back({id, label, c.written, s, terra::bed_key(s.block, s.bed)});
     }
   }

@@ -28,6 +28,7 @@ std::string quoted_path(const std::string& path) {
 
 YamlError::YamlError(std::string file, int line, int column, const std::string& message)
     : std::runtime_error(fmt::format("{}: {}", location_of(file, line, column), message)),
+      message_(message),
       file_(std::move(file)),
       line_(line),
       column_(column) {}

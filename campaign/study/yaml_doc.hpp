@@ -27,8 +27,11 @@ class YamlError : public std::runtime_error {
   [[nodiscard]] const std::string& file() const { return file_; }
   [[nodiscard]] int line() const { return line_; }
   [[nodiscard]] int column() const { return column_; }
+  // what() without the "file:line:column: " in front
+  [[nodiscard]] const std::string& message() const { return message_; }
 
  private:
+  std::string message_;
   std::string file_;
   int line_;
   int column_;

@@ -86,6 +86,48 @@ int count(const std::string& db_path, const std::string& sql) {
   return static_cast<int>(q.column_int64(0));
 }
 
+// Waits (up to a minute) until some run of the campaign in dir has written a checkpoint.
+bool wait_for_checkpoint(const std::string& dir) {
+  for (int i = 0; i < 1200; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (!fs::exists(dir + "/work/runs")) continue;
+    for (const auto& e : fs::recursive_directory_iterator(dir + "/work/runs"))
+      if (e.path().filename() == "checkpoint.h5") return true;
+  }
+  return false;
+}
+
+// Every metric of campaign a equals campaign b's, bit for bit.
+void same_metrics(const std::string& db_a, const std::string& db_b) {
+  const auto ma = metrics(db_a), mb = metrics(db_b);
+  REQUIRE(ma.size() == 3);
+  REQUIRE(mb.size() == 3);
+  for (const auto& [id, values] : ma) {
+    INFO("run " << id);
+    REQUIRE(mb.count(id) == 1);
+    CHECK(values.size() == mb.at(id).size());
+    for (const auto& [name, v] : values) {
+      INFO(name);
+      CHECK(mb.at(id).at(name) == v);
+    }
+  }
+}
+
+// The worker processes of the campaign whose work folder is `work` (from /proc).
+std::vector<pid_t> worker_pids(const std::string& work) {
+  std::vector<pid_t> out;
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string cmdline = read(e.path() / "cmdline");
+    for (char& ch : cmdline)
+      if (ch == '\0') ch = ' ';
+    if (cmdline.find(" worker run ") != std::string::npos && cmdline.find(work) != std::string::npos)
+      out.push_back(std::stoi(name));
+  }
+  return out;
+}
+
 int occurrences(const std::string& text, const std::string& what) {
   int n = 0;
   for (size_t p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
@@ -125,14 +167,7 @@ TEST_CASE("a campaign killed with SIGKILL resumes inside its runs and matches an
 
   // interrupted: kill -9 the coordinator once a run has written a checkpoint
   const pid_t coordinator = start(run_args(study, b), b + "/out1.txt");
-  bool checkpointed = false;
-  for (int i = 0; i < 1200 && !checkpointed; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    if (fs::exists(b + "/work/runs"))
-      for (const auto& e : fs::recursive_directory_iterator(b + "/work/runs"))
-        checkpointed = checkpointed || e.path().filename() == "checkpoint.h5";
-  }
-  REQUIRE(checkpointed);
+  REQUIRE(wait_for_checkpoint(b));
   kill(coordinator, SIGKILL);
   CHECK(wait_exit(coordinator) == 128 + SIGKILL);
   // the orphaned workers were told to stop (PR_SET_PDEATHSIG) and checkpoint; the
@@ -143,16 +178,40 @@ TEST_CASE("a campaign killed with SIGKILL resumes inside its runs and matches an
   CHECK(count(db_b, "SELECT COUNT(*) FROM runs WHERE resumed_from_step > 0") >= 1);
   CHECK(count(db_b, "SELECT COUNT(DISTINCT run_id) FROM metrics") == 3);
 
-  const auto ma = metrics(db_a), mb = metrics(db_b);
-  REQUIRE(ma.size() == 3);
-  REQUIRE(mb.size() == 3);
-  for (const auto& [id, values] : ma) {
-    INFO("run " << id);
-    REQUIRE(mb.count(id) == 1);
-    CHECK(values.size() == mb.at(id).size());
-    for (const auto& [name, v] : values) {
-      INFO(name);
-      CHECK(mb.at(id).at(name) == v);
-    }
-  }
+  same_metrics(db_a, db_b);
+
+  // a worker killed with SIGKILL (the coordinator lives): the run goes back in the
+  // queue and resumes from its checkpoint within the same campaign
+  const std::string c = tmp("campaign_worker_kill");
+  fs::remove_all(c);
+  fs::create_directories(c);
+  const pid_t coordinator_c = start(run_args(study, c), c + "/out.txt");
+  REQUIRE(wait_for_checkpoint(c));
+  const std::vector<pid_t> workers = worker_pids(c + "/work");
+  REQUIRE(!workers.empty());
+  kill(workers.front(), SIGKILL);
+  CHECK(wait_exit(coordinator_c) == 0);
+  const std::string db_c = c + "/campaign.db";
+  CHECK(count(db_c, "SELECT COUNT(*) FROM runs WHERE status = 'done'") == 3);
+  CHECK(count(db_c, "SELECT COUNT(*) FROM runs WHERE attempts = 2 AND resumed_from_step > 0") == 1);
+  CHECK_THAT(read(c + "/out.txt"), Catch::Matchers::Contains("was killed by signal 9"));
+  same_metrics(db_a, db_c);
+}
+
+TEST_CASE("Ctrl-C stops a campaign cleanly: its runs are recorded as interrupted and resume", "[campaign][run]") {
+  const std::string study = tmp("tiny_run_sigint.yaml");
+  std::ofstream(study) << kTinyStudy;
+  const std::string c = tmp("campaign_c");
+  fs::remove_all(c);
+  fs::create_directories(c);
+  const pid_t coordinator = start(run_args(study, c), c + "/out1.txt");
+  REQUIRE(wait_for_checkpoint(c));
+  kill(coordinator, SIGINT);
+  CHECK(wait_exit(coordinator) == 130);
+  const std::string db = c + "/campaign.db";
+  CHECK(count(db, "SELECT COUNT(*) FROM runs WHERE status = 'interrupted' AND error LIKE 'stopped by a signal%'") >= 1);
+  CHECK(count(db, "SELECT COUNT(*) FROM runs WHERE status = 'running'") == 0);
+  CHECK_THAT(read(c + "/out1.txt"), Catch::Matchers::Contains("interrupted"));
+  REQUIRE(wait_exit(start(run_args(study, c), c + "/out2.txt")) == 0);
+  CHECK(count(db, "SELECT COUNT(*) FROM runs WHERE status = 'done'") == 3);
 }

@@ -2,6 +2,7 @@
 // physics and nothing else; quantities take units; every broken study names its
 // file, line and key.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -111,6 +112,22 @@ exclude: [{drive.slip: 0.5, bed.amplitude: 8 mm, bed.wavenumber: 64.4}]
   CHECK(s.runs[8].scene.bed.profile.flat());
 }
 
+TEST_CASE("exclude matches the values a run sets, not what a flat bed zeroes", "[study]") {
+  const std::string path = write_file("exclude.yaml", std::string(kBase) + R"(matrix:
+  - product: {bed.amplitude: [5 mm, 10 mm], drive.slip: [0.1, 0.3]}
+    set: {bed.wavenumber: 32.2 rad/m}
+  - product: {drive.slip: [0.1, 0.3]}
+exclude: [{bed.amplitude: 0.005, drive.slip: 30 %}, {bed.wavenumber: 32.2, drive.slip: 0.1}]
+)");
+  const campaign::Study s = load_study(path);
+  // rough: 4 - (5 mm, 0.3) - (both amplitudes at 0.1: their wavenumber is 32.2) = 1; flat: both stay
+  REQUIRE(s.runs.size() == 3);
+  CHECK(s.runs[0].scene.bed.profile.amplitude == 0.01);
+  CHECK(s.runs[0].scene.drive.slip == 0.3);
+  CHECK(s.runs[1].scene.bed.profile.flat());
+  CHECK(s.runs[2].scene.bed.profile.flat());
+}
+
 TEST_CASE("derived values: periods set the window and hold, length auto fits the travel", "[study]") {
   const std::string path = write_file("derived.yaml", R"(scene:
   experiment: rough_drive
@@ -140,6 +157,17 @@ TEST_CASE("quantities: SI numbers or a unit of the key's dimension", "[study][un
   CHECK(campaign::quantity(r.at("d"), Dimension::kLength) == 12.0);
   CHECK(campaign::quantity(r.at("e"), Dimension::kNone) == Approx(0.05));
   CHECK(campaign::quantity(r.at("f"), Dimension::kAngularSpeed) == Approx(2 * 2 * M_PI / 60));
+  // a unit is a power of ten applied to the text, so values equal their SI literals bit for bit
+  const auto more = campaign::load_yaml_string(
+      "{a: 1.1 cm, b: +0.3, c: -0 mm, d: 6.5mm, e: 1e-3 m, f: 2.5E+1 mm, g: '\t7 ms'}", "v.yaml");
+  const auto& m = more.root();
+  CHECK(campaign::quantity(m.at("a"), Dimension::kLength) == 0.011);
+  CHECK(campaign::quantity(m.at("b"), Dimension::kNone) == 0.3);
+  CHECK(std::signbit(campaign::quantity(m.at("c"), Dimension::kLength)) == false);
+  CHECK(campaign::quantity(m.at("d"), Dimension::kLength) == 0.0065);
+  CHECK(campaign::quantity(m.at("e"), Dimension::kLength) == 0.001);
+  CHECK(campaign::quantity(m.at("f"), Dimension::kLength) == 0.025);
+  CHECK(campaign::quantity(m.at("g"), Dimension::kTime) == 0.007);
   CHECK_THROWS_WITH(campaign::quantity(r.at("a"), Dimension::kTime),
                     Contains("u.yaml:1:5") && Contains("key 'a'") && Contains("unit 'mm' is not right here"));
 }
