@@ -88,12 +88,20 @@ struct Kernel {
       shear.setZero();  // the history is dropped when the spheres separate
       return false;
     }
+    // Two infinitely heavy spheres (1/mi + 1/mj = 0) exert nothing on each other. The
+    // lists never pair two frozen spheres at a build, but a sphere retired since (World::
+    // retire) stays listed against the frozen or retired spheres it touches until the
+    // next one, and m* = inf, R* = 0 * inf would make its force NaN.
+    const double inv_mass_sum = cv.contact_inv_mass[i] + cv.contact_inv_mass[j];
+    if (inv_mass_sum == 0.0) {
+      shear.setZero();
+      return false;
+    }
     const double r = std::sqrt(r2);
     const double inv_r = 1.0 / r;
     const Vec3 n = dx * inv_r;
     const double d = rsum - r;
     // R* = ri rj / rsum and m* = 1 / (1/mi + 1/mj) from a single division
-    const double inv_mass_sum = cv.contact_inv_mass[i] + cv.contact_inv_mass[j];
     const double inv_both = 1.0 / (rsum * inv_mass_sum);
     const double r_eff = ri * rj * inv_mass_sum * inv_both;
     const double m_eff = rsum * inv_both;

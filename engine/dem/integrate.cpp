@@ -42,6 +42,7 @@ void kick_spheres(const Scene& sc, State& st, int threads) {
   const double half_dt = 0.5 * sc.numerics.dt;
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (int i = 0; i < n; ++i) {
+    if (sc.frozen[i]) continue;  // as in the first half kick: a frozen sphere keeps v = 0
     st.velocity[i] += (half_dt * sc.inv_mass[i]) * st.force[i];
     st.spin[i] += (half_dt * sc.inv_inertia[i]) * st.torque[i];
   }

@@ -78,7 +78,8 @@ struct Numerics {
   double max_overlap_fraction = 0.5;    // guard: overlap / smaller radius
   int check_every = 1;                  // run the stability guards every n steps
   // A free sphere that leaves the domain stops the run (the default: it usually means
-  // a blow-up), or, when set, is retired: frozen where it is, out of every contact.
+  // a blow-up), or, when set, is retired: frozen where it is, like a frozen sphere (free
+  // spheres may still land on it; with frozen or retired ones it exerts nothing).
   // Wheel scenes set it, since a grain thrown over the bed's edge falls out for good.
   bool retire_escaped = false;
 };

@@ -106,8 +106,10 @@ StepStatus World::run(std::int64_t steps) {
 }
 
 int World::retire_escaped_spheres() {
-  // frozen in place: infinitely heavy, not integrated, skipped by the guards; far from
-  // everything, so it takes part in no contact
+  // frozen in place: infinitely heavy, not integrated, skipped by the guards. It stays
+  // where it left, on the domain's face, so free spheres falling after it can land on it
+  // (like on a frozen grain); with other frozen or retired spheres it exerts nothing
+  // (forces.cpp), though it may stay listed against them until the next rebuild.
   int retired = 0;
   for (int i = 0; i < scene_.sphere_count; ++i) {
     if (scene_.frozen[i]) continue;

@@ -65,7 +65,7 @@ class World {
   void setup();
   void apply_body_forces();
   int retire_escaped_spheres();
-  void retire(int sphere);  // frozen where it is, massless, out of every contact
+  void retire(int sphere);  // frozen where it is, massless, never integrated again
 
   Scene scene_;
   State state_;

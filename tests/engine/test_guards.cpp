@@ -99,3 +99,57 @@ TEST_CASE("a description that cannot be simulated is a SceneError naming the ite
   d.spheres[0].material = 3;
   CHECK_THROWS_WITH(dem::World(d, 1), Contains("material 3"));
 }
+
+namespace {
+bool all_finite(const dem::World& world) {
+  const auto finite = [](const Vec3& v) { return v.allFinite(); };
+  const dem::State& st = world.state();
+  for (int i = 0; i < world.scene().sphere_count; ++i)
+    if (!finite(st.position[i]) || !finite(st.velocity[i]) || !finite(st.spin[i]) ||
+        !finite(st.force[i]) || !finite(st.torque[i]))
+      return false;
+  return true;
+}
+}  // namespace
+
+// A sphere retired while it still touches another infinitely heavy sphere (a frozen
+// one, or one retired with it) stays in the neighbour list until the next rebuild:
+// that pair has 1/m_i + 1/m_j = 0, and its contact must contribute nothing, not
+// NaN (which the retired sphere's velocity then carried into every free sphere
+// landing on it: a wheel run stopped on a grain falling onto the retired pile).
+TEST_CASE("a sphere retired while touching a frozen or retired sphere stays finite",
+          "[engine][guards]") {
+  const bool with_frozen = GENERATE(true, false);
+  CAPTURE(with_frozen);
+  dem::SceneDesc d = fixtures::soil_scene(fixtures::elastic_law(), 1e-5);
+  d.numerics.retire_escaped = true;
+  const double x0 = 0.1 - 5e-6;  // 5 um inside the +x face: out in the first step at 1 m/s
+  // the runaway, and beside it (0.1 mm overlap) a frozen sphere or a second runaway
+  d.spheres.push_back({Vec3(x0, 0, 0), Vec3(1.0, 0, 0), Vec3::Zero(), 2e-3, 0, false});
+  d.spheres.push_back({Vec3(x0, -3.9e-3, 0), with_frozen ? Vec3::Zero() : Vec3(1.0, 0, 0),
+                       Vec3::Zero(), 2e-3, 0, with_frozen});
+  // a free sphere inside the domain touching the runaway (0.14 mm overlap), at rest
+  d.spheres.push_back({Vec3(x0 - 2e-3, 3.3e-3, 0), Vec3::Zero(), Vec3::Zero(), 2e-3, 0, false});
+  dem::World world(d, 1);
+  int witness = -1;
+  for (int i = 0; i < 3; ++i)
+    if (world.state().position[i].x() < 0.099) witness = i;
+  REQUIRE(witness >= 0);
+
+  const dem::StepStatus first = world.step();
+  REQUIRE(first.ok());
+  REQUIRE(world.retired_count() == (with_frozen ? 1 : 2));
+  const dem::StepStatus s = world.run(20);
+  CHECK(s.message == "");
+  REQUIRE(s.ok());
+  CHECK(all_finite(world));
+  for (int i = 0; i < 3; ++i) {
+    if (i == witness) continue;
+    CHECK(world.scene().frozen[i] == 1);
+    CHECK(world.state().velocity[i].norm() == 0.0);  // frozen: neither NaN nor moving
+    CHECK(world.state().spin[i].norm() == 0.0);
+  }
+  // the free sphere still feels the retired one: pushed away from it along -x, +y
+  CHECK(world.state().velocity[witness].x() < 0.0);
+  CHECK(world.state().velocity[witness].y() > 0.0);
+}
