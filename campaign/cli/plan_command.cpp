@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <fmt/ostream.h>
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <thread>
@@ -94,7 +95,8 @@ int plan(const PlanOptions& o, const CliStreams& io) {
              study.runs.size(), done, study.runs.size() - done,
              study.merged_duplicates ? fmt::format(", {} duplicates merged", study.merged_duplicates) : "",
              bed_list.size(), cached, beds.string(), bed_list.size() - cached, core_seconds / 3600,
-             core_seconds / std::min(jobs, cores) / 60, jobs, rate_source);
+             core_seconds / std::max(1, std::min({jobs, cores, static_cast<int>(study.runs.size()) - done})) / 60,
+             jobs, rate_source);
   return 0;
 }
 

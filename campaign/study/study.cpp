@@ -238,7 +238,7 @@ Study load_study(const std::filesystem::path& path, const std::optional<std::str
   const std::optional<YamlNode> global_exclude = root.find("exclude");
   if (blocks.empty()) {
     const SceneFile s = resolve(root.at("scene"), scene, "of preset " + study.preset);
-    study.runs.push_back({run_id(s), "", {}, s, terra::bed_key(s.block, s.bed)});
+    study.runs.push_back({run_id(s), "(the study's one run)", {}, s, terra::bed_key(s.block, s.bed)});
     return study;
   }
   for (const YamlNode& block : blocks) {
