@@ -40,12 +40,8 @@ void positive(const YamlNode& parent, std::string_view key, double value) {
   parent.fail(std::string(key) + " must be positive");
 }
 
-// %.17g round-trips a double exactly
-std::string exact(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+using terra::exact_text;
+std::string exact(double v) { return exact_text(v); }
 
 std::string exact_list(const std::vector<double>& values) {
   std::string s = "[";
@@ -229,13 +225,6 @@ std::vector<std::pair<std::string, std::string>> physics_fields(const SceneFile&
   };
 }
 
-std::string hash_hex(std::string_view text) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (const unsigned char c : text) h = (h ^ c) * 1099511628211ULL;
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
 
 namespace {
 
@@ -269,7 +258,7 @@ std::string run_key_text(const SceneFile& s) {
   return text;
 }
 
-std::string run_id(const SceneFile& s) { return hash_hex(run_key_text(s)); }
+std::string run_id(const SceneFile& s) { return terra::key_hash(run_key_text(s)); }
 
 std::string spec_json(const SceneFile& s) {
   std::string json = "{";

@@ -70,7 +70,4 @@ std::string resolved_scene_yaml(const SceneFile& s);
 // "bed.amplitude" names a scene value (the keys study presets and matrices may set).
 bool is_scene_key(std::string_view path);
 
-// FNV-1a 64 of the text, as 16 hex digits (run ids).
-std::string hash_hex(std::string_view text);
-
 }  // namespace campaign

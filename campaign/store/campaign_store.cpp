@@ -84,14 +84,6 @@ std::vector<RunStatus> CampaignStore::statuses(const std::string& study, const s
   return read_statuses(q);
 }
 
-std::vector<std::string> CampaignStore::presets_of(const std::string& study) {
-  Statement q = db_.prepare("SELECT DISTINCT preset FROM study_runs WHERE study = ? ORDER BY preset");
-  q.bind(1, study);
-  std::vector<std::string> out;
-  for (Statement& row : q.rows()) out.push_back(row.column_text(0));
-  return out;
-}
-
 void CampaignStore::record_bed(const std::string& key, const std::string& key_text, const std::string& file,
                                const terra::BedFigures& f) {
   db_.prepare(

@@ -33,7 +33,6 @@ class CampaignStore {
   // their status) and their parameters. Returns the status of every run of the preset.
   std::vector<RunStatus> register_study(const Study& study);
   std::vector<RunStatus> statuses(const std::string& study, const std::string& preset);
-  std::vector<std::string> presets_of(const std::string& study);
 
   void record_bed(const std::string& key, const std::string& key_text, const std::string& file,
                   const terra::BedFigures& figures);

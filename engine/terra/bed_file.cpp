@@ -23,12 +23,7 @@ std::string hex(std::uint64_t v) {
   return buf;
 }
 
-// %.17g round-trips a double exactly
-std::string exact(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+std::string exact(double v) { return exact_text(v); }
 
 void settle_fields(std::ostringstream& os, const std::string& stage, const SettleCriterion& c) {
   os << stage << ".energy_fraction=" << exact(c.energy_fraction) << "\n"
@@ -40,6 +35,15 @@ void settle_fields(std::ostringstream& os, const std::string& stage, const Settl
 }
 
 }  // namespace
+
+std::string key_hash(std::string_view text) { return hex(fnv1a(text.data(), text.size())); }
+
+// %.17g round-trips a double exactly
+std::string exact_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
 
 std::string bed_key_text(const BlockParams& b, const BedParams& bed) {
   std::ostringstream os;
@@ -66,8 +70,7 @@ std::string bed_key_text(const BlockParams& b, const BedParams& bed) {
 }
 
 std::string bed_key(const BlockParams& block, const BedParams& bed) {
-  const std::string text = bed_key_text(block, bed);
-  return hex(fnv1a(text.data(), text.size()));
+  return key_hash(bed_key_text(block, bed));
 }
 
 std::uint64_t bed_content_hash(const SoilBed& bed) {
@@ -103,7 +106,7 @@ void save_bed(const std::string& path, const SoilBed& bed, const std::string& ke
     file.write("/spheres/frozen", frozen);
     file.write("/spheres/material", material);
     file.write_attribute("/", "key_text", key_text);
-    file.write_attribute("/", "bed_key", hex(fnv1a(key_text.data(), key_text.size())));
+    file.write_attribute("/", "bed_key", key_hash(key_text));
     file.write_attribute("/", "content_hash", hex(bed_content_hash(bed)));
     file.write_attribute("/", "engine_version", dem::kEngineVersion);
     const BedParams& p = bed.params;

@@ -7,6 +7,7 @@
 //   attributes on /: bed_key, key_text, content_hash, engine_version, figures, params
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 #include "terra/soil_bed.hpp"
 
@@ -16,6 +17,11 @@ namespace terra {
 // "name=value" per line (values printed exactly), and its hash: the bed's key.
 std::string bed_key_text(const BlockParams& block, const BedParams& bed);
 std::string bed_key(const BlockParams& block, const BedParams& bed);  // 16 hex digits
+
+// The key helpers, shared with the campaign's run ids: FNV-1a 64 of a text as 16 hex
+// digits, and a double printed so that it reads back exactly (%.17g).
+std::string key_hash(std::string_view text);
+std::string exact_text(double v);
 
 // FNV-1a 64 of the spheres' bytes: loading checks the file against it.
 std::uint64_t bed_content_hash(const SoilBed& bed);
