@@ -319,7 +319,7 @@ class Coordinator {
         event(fmt::format("run {} FAILED: {} (log: {})", r.id, outcome->error, log));
       }
     } else if (outcome && outcome->status == "interrupted") {
-      store_.record_failure(r.id, "interrupted", outcome->error, wall);
+      store_.record_failure(r.id, "interrupted", outcome->error, wall, outcome->cpu_seconds);
       ++interrupted_;
       queue_.push_back(c.run);  // resumed by the next `campaign run`
       event(fmt::format("run {} interrupted at t = {:.3f} s; checkpoint kept", r.id, c.sim_time));

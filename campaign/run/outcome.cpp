@@ -58,6 +58,7 @@ void write_outcome(const std::filesystem::path& path, const RunOutcome& o) {
   e << YAML::Key << "escaped_grains" << YAML::Value << o.escaped_grains;
   e << YAML::Key << "simulated_time" << YAML::Value << o.simulated_time;
   e << YAML::Key << "wall_seconds" << YAML::Value << o.wall_seconds;
+  e << YAML::Key << "cpu_seconds" << YAML::Value << o.cpu_seconds;
   e << YAML::Key << "window_start" << YAML::Value << o.window_start;
   e << YAML::Key << "window_end" << YAML::Value << o.window_end;
   e << YAML::Key << "tracking_ok" << YAML::Value << o.tracking_ok;
@@ -102,6 +103,7 @@ RunOutcome read_outcome(const std::filesystem::path& path) {
     o.escaped_grains = n["escaped_grains"].as<int>(0);
     o.simulated_time = n["simulated_time"].as<double>(0);
     o.wall_seconds = n["wall_seconds"].as<double>(0);
+    o.cpu_seconds = n["cpu_seconds"].as<double>(0);
     o.window_start = n["window_start"].as<double>(0);
     o.window_end = n["window_end"].as<double>(0);
     o.tracking_ok = n["tracking_ok"].as<bool>(false);

@@ -17,6 +17,9 @@ struct RunOutcome {
   std::string effects;
   int soil_particles = 0, wheel_members = 0, escaped_grains = 0;
   double simulated_time = 0.0, wall_seconds = 0.0;  // wall: this attempt's process only
+  // CPU seconds of this attempt's worker process, all threads (user + system): the
+  // cost that other load on the machine does not inflate, unlike wall time
+  double cpu_seconds = 0.0;
   double window_start = 0.0, window_end = 0.0;
   bool tracking_ok = false;
   std::string tracking_message;

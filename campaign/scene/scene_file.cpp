@@ -4,10 +4,13 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <fmt/format.h>
 #include <sstream>
 
+#include "dem/material.hpp"
 #include "study/units.hpp"
 #include "terra/bed_file.hpp"
+#include "terra/paper_material.hpp"
 
 namespace campaign {
 
@@ -18,11 +21,12 @@ using D = Dimension;
 // the keys of each section: check_keys and study overrides (is_scene_key) use the same lists
 constexpr std::array<std::string_view, 5> kSections{"experiment", "wheel", "bed", "drive", "outputs"};
 constexpr std::array<std::string_view, 3> kWheelKeys{"type", "mass", "member_scale"};
-constexpr std::array<std::string_view, 10> kBedKeys{"width", "length", "depth", "amplitude", "wavenumber",
-                                                    "phase", "min_diameter", "max_diameter", "seed", "block_side"};
-constexpr std::array<std::string_view, 17> kDriveKeys{
+constexpr std::array<std::string_view, 11> kBedKeys{"width", "length", "depth", "amplitude", "wavenumber",
+                                                    "phase", "min_diameter", "max_diameter", "grain_scale",
+                                                    "seed", "block_side"};
+constexpr std::array<std::string_view, 18> kDriveKeys{
     "forward_speed", "slip", "spin", "rest", "ramp", "hold", "window", "periods", "lead_in",
-    "min_periods", "dt", "sample_interval", "slip_tolerance", "speed_tolerance", "report_times",
+    "min_periods", "dt", "dt_fraction", "sample_interval", "slip_tolerance", "speed_tolerance", "report_times",
     "force_gain", "torque_gain"};
 constexpr std::array<std::string_view, 2> kOutputKeys{"series", "snapshot_interval"};
 
@@ -42,6 +46,16 @@ void positive(const YamlNode& parent, std::string_view key, double value) {
 
 using terra::exact_text;
 std::string exact(double v) { return exact_text(v); }
+
+// A derived value to 12 significant digits, so that 2.5 x 4 mm is the 0.01 a user
+// would type and the two give one run id.
+double typed(double v) { return std::stod(fmt::format("{:.12g}", v)); }
+
+// Exactly one of the keys `a` and `b`, or neither; both is an error at the second.
+void at_most_one(const YamlNode& parent, std::string_view a, std::string_view b) {
+  if (parent.has(a) && parent.has(b))
+    parent.at(b).fail("give " + std::string(a) + " or " + std::string(b) + ", not both");
+}
 
 std::string exact_list(const std::vector<double>& values) {
   std::string s = "[";
@@ -88,12 +102,19 @@ void read_bed(const YamlNode& bed, SceneFile& s) {
     (bed.has("wavenumber") ? bed.at("wavenumber") : bed)
         .fail("a rough profile needs a positive wavenumber (rad/m)");
   if (s.bed.profile.flat()) s.bed.profile.wavenumber = s.bed.profile.phase = 0.0;  // one flat bed, one id
-  s.block.min_diameter = quantity_or(bed, "min_diameter", D::kLength, 4e-3);
-  s.block.max_diameter = quantity_or(bed, "max_diameter", D::kLength, 8e-3);
+  // grain_scale s: the paper's 4-8 mm grains times s, in blocks of 0.025 m x s (the
+  // material is unchanged: the same G, density and dimensionless contact parameters,
+  // so the Rayleigh time, and a dt_fraction's step, grow with s)
+  at_most_one(bed, "min_diameter", "grain_scale");
+  at_most_one(bed, "max_diameter", "grain_scale");
+  const double grain_scale = quantity_or(bed, "grain_scale", D::kNone, 1.0);
+  positive(bed, "grain_scale", grain_scale);
+  s.block.min_diameter = quantity_or(bed, "min_diameter", D::kLength, typed(4e-3 * grain_scale));
+  s.block.max_diameter = quantity_or(bed, "max_diameter", D::kLength, typed(8e-3 * grain_scale));
   if (!(s.block.min_diameter > 0 && s.block.max_diameter >= s.block.min_diameter))
     bed.fail("needs 0 < min_diameter <= max_diameter");
   s.block.seed = static_cast<std::uint64_t>(bed.optional<std::int64_t>("seed", 1));
-  s.block.side = quantity_or(bed, "block_side", D::kLength, 0.025);
+  s.block.side = quantity_or(bed, "block_side", D::kLength, typed(0.025 * grain_scale));
   positive(bed, "block_side", s.block.side);
   s.block.height = terra::required_block_height(s.bed, s.block.max_diameter) * 1.05;
 }
@@ -121,7 +142,18 @@ void read_drive(const YamlNode& drive, SceneFile& s) {
     d.window = n * s.bed.profile.period() / d.forward_speed;
     d.hold_time = quantity_or(drive, "lead_in", D::kTime, 1.0) + d.window;
   }
-  d.dt = quantity_or(drive, "dt", D::kTime, 3e-5);
+  // dt_fraction f: dt = f x the Rayleigh time of the smallest grain (PAPER.md §1);
+  // the paper's 3e-5 s on 4 mm grains is f = 0.45
+  at_most_one(drive, "dt", "dt_fraction");
+  if (const auto fraction = drive.find("dt_fraction")) {
+    const double f = quantity(*fraction, D::kNone);
+    if (!(f > 0 && f <= d.max_rayleigh_fraction))
+      fraction->fail(fmt::format("must be in (0, {}] (the largest fraction of the Rayleigh time the engine accepts)",
+                                 d.max_rayleigh_fraction));
+    d.dt = typed(f * dem::rayleigh_time(terra::paper_soil(), 0.5 * s.block.min_diameter));
+  } else {
+    d.dt = quantity_or(drive, "dt", D::kTime, 3e-5);
+  }
   d.sample_interval = quantity_or(drive, "sample_interval", D::kTime, 1e-3);
   d.slip_tolerance = quantity_or(drive, "slip_tolerance", D::kNone, 0.01);
   d.speed_tolerance = quantity_or(drive, "speed_tolerance", D::kNone, 0.02);

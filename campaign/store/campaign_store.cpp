@@ -123,28 +123,28 @@ void CampaignStore::record_outcome(const std::string& id, const RunOutcome& o, d
   };
   Statement u = db_.prepare(
       "UPDATE runs SET status = ?, error = ?, finished_at = ?, wall_seconds = COALESCE(wall_seconds, 0) + ?, "
-      "simulated_time = ?, threads = ?, host = ?, engine_version = ?, git_commit = ?, effects = ?, "
+      "cpu_seconds = COALESCE(cpu_seconds, 0) + ?, simulated_time = ?, threads = ?, host = ?, engine_version = ?, git_commit = ?, effects = ?, "
       "soil_particles = ?, wheel_members = ?, escaped_grains = ?, window_start = ?, window_end = ?, "
       "tracking_ok = ?, tracking_message = ?, resumed_from_step = ?, series_file = ? WHERE id = ?");
   u.bind(1, o.status);
   text_or_null(u, 2, o.error);
-  u.bind(3, now_seconds()).bind(4, attempt_wall).bind(5, o.simulated_time).bind(6, o.threads);
-  text_or_null(u, 7, o.host.empty() ? host_name() : o.host);
-  text_or_null(u, 8, o.engine_version);
-  text_or_null(u, 9, o.git_commit);
-  u.bind(10, o.effects).bind(11, o.soil_particles).bind(12, o.wheel_members).bind(13, o.escaped_grains)
-      .bind(14, o.window_start).bind(15, o.window_end).bind(16, o.tracking_ok ? 1 : 0).bind(17, o.tracking_message)
-      .bind(18, o.resumed_from_step);
-  text_or_null(u, 19, o.series_file);
-  u.bind(20, id).run();
+  u.bind(3, now_seconds()).bind(4, attempt_wall).bind(5, o.cpu_seconds).bind(6, o.simulated_time).bind(7, o.threads);
+  text_or_null(u, 8, o.host.empty() ? host_name() : o.host);
+  text_or_null(u, 9, o.engine_version);
+  text_or_null(u, 10, o.git_commit);
+  u.bind(11, o.effects).bind(12, o.soil_particles).bind(13, o.wheel_members).bind(14, o.escaped_grains)
+      .bind(15, o.window_start).bind(16, o.window_end).bind(17, o.tracking_ok ? 1 : 0).bind(18, o.tracking_message)
+      .bind(19, o.resumed_from_step);
+  text_or_null(u, 20, o.series_file);
+  u.bind(21, id).run();
   t.commit();
 }
 
 void CampaignStore::record_failure(const std::string& id, const std::string& status, const std::string& error,
-                                   double attempt_wall) {
-  db_.prepare("UPDATE runs SET status = ?, error = ?, finished_at = ?, "
-              "wall_seconds = COALESCE(wall_seconds, 0) + ? WHERE id = ?")
-      .bind(1, status).bind(2, error).bind(3, now_seconds()).bind(4, attempt_wall).bind(5, id).run();
+                                   double attempt_wall, double attempt_cpu) {
+  db_.prepare("UPDATE runs SET status = ?, error = ?, finished_at = ?, wall_seconds = COALESCE(wall_seconds, 0) + ?, "
+              "cpu_seconds = COALESCE(cpu_seconds, 0) + ? WHERE id = ?")
+      .bind(1, status).bind(2, error).bind(3, now_seconds()).bind(4, attempt_wall).bind(5, attempt_cpu).bind(6, id).run();
 }
 
 }  // namespace campaign

@@ -40,10 +40,12 @@ class CampaignStore {
 
   void mark_running(const std::string& id, int threads);
   // "Done" is the run's metrics and its status committed together, or nothing.
-  // attempt_wall: this attempt's wall seconds, added to the run's total.
+  // attempt_wall: this attempt's wall seconds, added to the run's total (so is the
+  // outcome's CPU time).
   void record_outcome(const std::string& id, const RunOutcome& outcome, double attempt_wall);
+  // attempt_cpu: the worker's CPU seconds when it reported them (0 when it died first)
   void record_failure(const std::string& id, const std::string& status, const std::string& error,
-                      double attempt_wall);
+                      double attempt_wall, double attempt_cpu = 0.0);
 
   SqliteDb& db() { return db_; }
 

@@ -91,9 +91,32 @@ WHERE r.status = 'done' AND x.quantity IN ('drawbar_pull', 'torque')
 GROUP BY m.study, m.preset, r.id, x.quantity;
 )sql";
 
+// Each worker's CPU seconds (all threads), summed over attempts like wall_seconds:
+// what a run costs whatever else the machine was doing (accuracy-cost tables).
+constexpr std::string_view kCpuSeconds = R"sql(
+ALTER TABLE runs ADD COLUMN cpu_seconds REAL;
+DROP VIEW run_results;
+CREATE VIEW run_results AS
+SELECT m.study, m.preset, m.label, r.id AS run_id, r.experiment, r.status,
+  (SELECT value FROM run_params p WHERE p.run_id = r.id AND p.name = 'drive.slip') AS slip,
+  (SELECT value FROM run_params p WHERE p.run_id = r.id AND p.name = 'bed.amplitude') AS amplitude,
+  (SELECT value FROM run_params p WHERE p.run_id = r.id AND p.name = 'bed.wavenumber') AS wavenumber,
+  MAX(CASE WHEN x.quantity = 'drawbar_pull' AND x.statistic = 'mean' THEN x.value END) AS drawbar_pull,
+  MAX(CASE WHEN x.quantity = 'drawbar_pull' AND x.statistic = 'std_error' THEN x.value END) AS drawbar_pull_se,
+  MAX(CASE WHEN x.quantity = 'torque' AND x.statistic = 'mean' THEN x.value END) AS torque,
+  MAX(CASE WHEN x.quantity = 'torque' AND x.statistic = 'std_error' THEN x.value END) AS torque_se,
+  MAX(CASE WHEN x.quantity = 'sinkage' AND x.statistic = 'mean' THEN x.value END) AS sinkage,
+  MAX(CASE WHEN x.quantity = 'sinkage' AND x.statistic = 'std_error' THEN x.value END) AS sinkage_se,
+  MAX(CASE WHEN x.quantity = 'slip' AND x.statistic = 'mean' THEN x.value END) AS held_slip,
+  r.wall_seconds, r.cpu_seconds, r.simulated_time, r.soil_particles, r.wheel_members
+FROM study_runs m JOIN runs r ON r.id = m.run_id LEFT JOIN metrics x ON x.run_id = r.id
+GROUP BY m.study, m.preset, r.id;
+)sql";
+
 constexpr std::array kMigrations{
     Migration{1, kTables},
     Migration{2, kViews},
+    Migration{3, kCpuSeconds},
 };
 
 }  // namespace
