@@ -8,6 +8,7 @@ add_library(campaign_core STATIC
   cli/run_one_command.cpp
   cli/status_command.cpp
   cli/worker_command.cpp
+  report/accuracy_cost.cpp
   report/table.cpp
   run/coordinator.cpp
   run/outcome.cpp

@@ -1,6 +1,6 @@
-// campaign export <study> --table percent-change|spread|slip-curve|series: the
-// paper's tables from the database (PAPER.md §7; Figs. 5, 7, 12, 13), as
-// Markdown or CSV.
+// campaign export <study> --table percent-change|spread|slip-curve|series|accuracy-cost:
+// the paper's tables from the database (PAPER.md §7; Figs. 5, 7, 12, 13) and the
+// fidelity ladder's (report/accuracy_cost.hpp), as Markdown or CSV.
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <fmt/format.h>
@@ -12,6 +12,7 @@
 
 #include "cli/app.hpp"
 #include "cli/commands.hpp"
+#include "report/accuracy_cost.hpp"
 #include "report/table.hpp"
 #include "store/campaign_store.hpp"
 #include "terra/time_series.hpp"
@@ -168,6 +169,17 @@ void series(SqliteDb& db, const ExportOptions& o, const std::string& study, std:
   t.print(out, table_format(o.format));
 }
 
+// The fidelity ladder: cost and means per run, against the finest run of each scene.
+void accuracy_cost(SqliteDb& db, const ExportOptions& o, const std::string& study, std::ostream& out) {
+  const TableFormat f = table_format(o.format);
+  accuracy_cost_table(accuracy_cost_rows(db, study, o.preset), f).print(out, f);
+  if (f == TableFormat::kMarkdown)
+    fmt::print(out, "\nGrains and members: sizes as multiples of the paper's (4-8 mm grains, Table 3 wheel); "
+                    "core-h: the worker's CPU time (all threads). Δ: the run minus the finest run of its scene "
+                    "± the standard error of the difference; ~ marks a difference within two standard errors "
+                    "of zero.\n");
+}
+
 int export_table(ExportOptions o, const CliStreams& io) {
   if (!std::filesystem::exists(o.db)) {
     fmt::print(io.err, "campaign export: no database {} (pass --db)\n", o.db);
@@ -191,6 +203,7 @@ int export_table(ExportOptions o, const CliStreams& io) {
     if (o.table == "percent-change") percent_change(db, o, name, out);
     else if (o.table == "spread") spread(db, o, name, out);
     else if (o.table == "slip-curve") slip_curve(db, o, name, out);
+    else if (o.table == "accuracy-cost") accuracy_cost(db, o, name, out);
     else series(db, o, name, out);
     const auto missing = missing_runs(db, name, o.preset);
     if (!missing.empty())
@@ -209,8 +222,8 @@ Subcommand add_export_command(CLI::App& parent, const CliStreams& streams) {
   CLI::App* cmd = parent.add_subcommand("export", "Export the paper's tables for a study from the database");
   auto o = std::make_shared<ExportOptions>();
   cmd->add_option("study", o->study, "study file or name")->required();
-  cmd->add_option("--table", o->table, "percent-change, spread, slip-curve or series")
-      ->required()->check(CLI::IsMember({"percent-change", "spread", "slip-curve", "series"}));
+  cmd->add_option("--table", o->table, "percent-change, spread, slip-curve, series or accuracy-cost")
+      ->required()->check(CLI::IsMember({"percent-change", "spread", "slip-curve", "series", "accuracy-cost"}));
   cmd->add_option("--preset", o->preset, "preset (default: the study's default_preset)");
   cmd->add_option("--format", o->format, "md or csv")->check(CLI::IsMember({"md", "csv", "text"}))
       ->capture_default_str();

@@ -147,6 +147,36 @@ TEST_CASE("derived values: periods set the window and hold, length auto fits the
         Approx(2 * period_time));
 }
 
+TEST_CASE("fidelity knobs: grain_scale sizes the grains, dt_fraction the step", "[study]") {
+  const std::string scaled = write_file("scaled.yaml", std::string(kBase) + R"(matrix:
+  - rows: [{bed.grain_scale: 2.5, drive.dt_fraction: 0.45}]
+  - rows: [{bed.min_diameter: 10 mm, bed.max_diameter: 20 mm, bed.block_side: 62.5 mm, drive.dt_fraction: 0.45}]
+)");
+  const campaign::Study study = load_study(scaled);
+  REQUIRE(study.runs.size() == 1);  // 2.5 x the paper's grains is what the second row writes: one run
+  const campaign::SceneFile& s = study.runs[0].scene;
+  CHECK(s.block.min_diameter == 0.01);
+  CHECK(s.block.max_diameter == 0.02);
+  CHECK(s.block.side == 0.0625);
+  // T_R = pi R sqrt(rho / G) / (0.1631 nu + 0.8766) (PAPER.md §1), paper soil: 2300 kg/m3, 24 MPa, 0.3
+  const double rayleigh = M_PI * 0.005 * std::sqrt(2300.0 / 0.024e9) / (0.1631 * 0.3 + 0.8766);
+  CHECK(s.drive.dt == Approx(0.45 * rayleigh).epsilon(1e-11));
+  // at the paper's grains 0.45 is the paper's 3e-5 s, to the 0.3 % it rounded away
+  const campaign::SceneFile paper =
+      load_study(write_file("paper_dt.yaml", std::string(kBase) + "matrix: {rows: [{drive.dt_fraction: 0.45}]}\n"))
+          .runs[0].scene;
+  CHECK(paper.drive.dt == Approx(3e-5).epsilon(0.004));
+
+  for (const auto& [text, message] : std::vector<std::pair<std::string, std::string>>{
+           {"matrix: {rows: [{bed.grain_scale: 2, bed.min_diameter: 8 mm}]}\n", "min_diameter or grain_scale, not both"},
+           {"matrix: {rows: [{drive.dt_fraction: 0.45, drive.dt: 3e-5}]}\n", "dt or dt_fraction, not both"},
+           {"matrix: {rows: [{drive.dt_fraction: 0.8}]}\n", "must be in (0, 0.5]"}}) {
+    INFO(text);
+    CHECK_THROWS_WITH(load_study(write_file("knobs.yaml", std::string(kBase) + text)),
+                      Contains("knobs.yaml:7:") && Contains(message));
+  }
+}
+
 TEST_CASE("quantities: SI numbers or a unit of the key's dimension", "[study][units]") {
   const auto doc = campaign::load_yaml_string("{a: 6.5 mm, b: 0.3 rad/s, c: 5 kPa, d: 12, e: 5 %, f: 2 rpm}", "u.yaml");
   using campaign::Dimension;
