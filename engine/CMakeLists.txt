@@ -21,6 +21,7 @@ add_library(terra STATIC
   terra/soil_bed.cpp
   terra/bed_file.cpp terra/checkpoint_file.cpp
   terra/wheel_test.cpp
+  terra/early_stop.cpp
 )
 target_include_directories(terra PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(terra PUBLIC dem dem_io PRIVATE wheelsoil_options)

@@ -24,9 +24,10 @@ constexpr std::array<std::string_view, 3> kWheelKeys{"type", "mass", "member_sca
 constexpr std::array<std::string_view, 11> kBedKeys{"width", "length", "depth", "amplitude", "wavenumber",
                                                     "phase", "min_diameter", "max_diameter", "grain_scale",
                                                     "seed", "block_side"};
-constexpr std::array<std::string_view, 18> kDriveKeys{
+constexpr std::array<std::string_view, 21> kDriveKeys{
     "forward_speed", "slip", "spin", "rest", "ramp", "hold", "window", "periods", "lead_in",
-    "min_periods", "dt", "dt_fraction", "sample_interval", "slip_tolerance", "speed_tolerance", "report_times",
+    "min_periods", "dt", "dt_fraction", "target_pull_error", "target_torque_error", "early_stop_check",
+    "sample_interval", "slip_tolerance", "speed_tolerance", "report_times",
     "force_gain", "torque_gain"};
 constexpr std::array<std::string_view, 2> kOutputKeys{"series", "snapshot_interval"};
 
@@ -155,6 +156,12 @@ void read_drive(const YamlNode& drive, SceneFile& s) {
     d.dt = quantity_or(drive, "dt", D::kTime, 3e-5);
   }
   d.sample_interval = quantity_or(drive, "sample_interval", D::kTime, 1e-3);
+  d.target_pull_error = quantity_or(drive, "target_pull_error", D::kForce, 0.0);
+  d.target_torque_error = quantity_or(drive, "target_torque_error", D::kTorque, 0.0);
+  d.early_stop_check = quantity_or(drive, "early_stop_check", D::kTime, 0.25);
+  if (d.target_pull_error < 0) drive.at("target_pull_error").fail("must not be negative (0: no target)");
+  if (d.target_torque_error < 0) drive.at("target_torque_error").fail("must not be negative (0: no target)");
+  positive(drive, "early_stop_check", d.early_stop_check);
   d.slip_tolerance = quantity_or(drive, "slip_tolerance", D::kNone, 0.01);
   d.speed_tolerance = quantity_or(drive, "speed_tolerance", D::kNone, 0.02);
   d.report_times.clear();
@@ -224,7 +231,7 @@ SceneFile load_scene_file(const std::filesystem::path& path) { return load_scene
 
 std::vector<std::pair<std::string, std::string>> physics_fields(const SceneFile& s) {
   const terra::WheelTestParams& d = s.drive;
-  return {
+  std::vector<std::pair<std::string, std::string>> fields{
       {"experiment", terra::experiment_name(d.experiment)},
       {"wheel.type", s.wheel_type},
       {"wheel.mass", exact(s.wheel.mass)},
@@ -255,6 +262,14 @@ std::vector<std::pair<std::string, std::string>> physics_fields(const SceneFile&
       {"drive.force_gain", exact(d.gains.force_per_speed_error)},
       {"drive.torque_gain", exact(d.gains.torque_per_spin_error)},
   };
+  // keys added after the first studies ran enter only when set away from their default,
+  // so the ids of every run before them stay valid
+  if (d.target_pull_error > 0 || d.target_torque_error > 0) {
+    fields.emplace_back("drive.target_pull_error", exact(d.target_pull_error));
+    fields.emplace_back("drive.target_torque_error", exact(d.target_torque_error));
+    fields.emplace_back("drive.early_stop_check", exact(d.early_stop_check));
+  }
+  return fields;
 }
 
 

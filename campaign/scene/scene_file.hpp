@@ -32,6 +32,11 @@
 //  - drive.dt_fraction: f (instead of dt): dt = f x the Rayleigh time of the smallest
 //    grain; the paper's 3e-5 s on 4 mm grains is f = 0.45.
 //  - the wanted spin follows from slip and speed (eq. 8) inside the experiment.
+//
+// Early stop (terra/early_stop.hpp): drive.target_pull_error: 0.5 N and/or
+// drive.target_torque_error: 0.05 N m end the run once the window's standard errors
+// reach them (checked at whole profile periods, or every drive.early_stop_check
+// seconds after half the window on a flat bed); the record's window_end says where.
 #include <filesystem>
 #include <string>
 #include <utility>

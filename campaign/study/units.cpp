@@ -31,6 +31,8 @@ constexpr std::array kUnits{
     Unit{"rad/m", Dimension::kWavenumber, 0},
     Unit{"kg", Dimension::kMass, 0},       Unit{"g", Dimension::kMass, -3},
     Unit{"Pa", Dimension::kPressure, 0},   Unit{"kPa", Dimension::kPressure, 3},
+    Unit{"N", Dimension::kForce, 0},       Unit{"kN", Dimension::kForce, 3},
+    Unit{"N m", Dimension::kTorque, 0},
 };
 
 // The number in `text` times 10^shift, rounded once.
@@ -74,6 +76,8 @@ std::string describe(Dimension d) {
     case Dimension::kWavenumber: return "a wavenumber in rad/m (or with a unit: " + units_of(d) + ")";
     case Dimension::kMass: return "a mass in kg (or with a unit: " + units_of(d) + ")";
     case Dimension::kPressure: return "a pressure in Pa (or with a unit: " + units_of(d) + ")";
+    case Dimension::kForce: return "a force in N (or with a unit: " + units_of(d) + ")";
+    case Dimension::kTorque: return "a torque in N m (or with a unit: " + units_of(d) + ")";
   }
   return "a number";
 }

@@ -18,6 +18,8 @@ enum class Dimension {
   kWavenumber,   // rad/m (the paper's "cycles/m" label is rad/m, PAPER.md §6)
   kMass,         // kg, g
   kPressure,     // Pa, kPa
+  kForce,        // N, kN
+  kTorque,       // N m
 };
 
 // "a length in m (or with a unit: mm, cm, m)"

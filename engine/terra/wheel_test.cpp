@@ -10,6 +10,7 @@
 
 #include "dem/bodies.hpp"
 #include "terra/checkpoint_file.hpp"
+#include "terra/early_stop.hpp"
 #include "terra/measurements.hpp"
 #include "terra/paper_material.hpp"
 #include "terra/snapshot.hpp"
@@ -142,7 +143,7 @@ Targets targets(const WheelTestParams& p, double radius, double t) {
 WheelTestResult run_wheel_test(const SoilBed& bed, const WheelSpec& wheel, const WheelTestParams& p,
                                int threads, const WheelTestOutputs& out) {
   WheelTestResult result;
-  const auto window = averaging_window(p, bed.params.profile);
+  auto window = averaging_window(p, bed.params.profile);  // an early stop ends it sooner
   result.window_start = window.first;
   result.window_end = window.second;
   dem::Vec3 start;
@@ -186,6 +187,7 @@ WheelTestResult run_wheel_test(const SoilBed& bed, const WheelSpec& wheel, const
   const double dt = sc.numerics.dt;
   const auto steps = static_cast<std::int64_t>(std::llround(total / dt));
   const auto per_sample = std::max<std::int64_t>(1, std::llround(p.sample_interval / dt));
+  const EarlyStop early_stop(p, bed.params.profile, window, static_cast<double>(per_sample) * dt);
   const auto per_snapshot = std::max<std::int64_t>(1, std::llround(out.snapshot_interval / dt));
   double sum_force = 0, sum_torque = 0, sum_v = 0, sum_w = 0;
   double wall_before = 0.0;  // wall seconds of the processes before a resume
@@ -289,6 +291,12 @@ WheelTestResult run_wheel_test(const SoilBed& bed, const WheelSpec& wheel, const
       if (writer) writer->append(std::span<const double>(row, series.size()));
       sum_force = sum_torque = sum_v = sum_w = 0;
       if (out.progress) out.progress(t, total);
+      if (const auto end = early_stop.window_end(t, series[0], series[1], series[2])) {
+        window.second = *end;
+        result.window_end = *end;
+        result.stopped_early = true;
+        break;  // completed: the rest of the hold is not needed
+      }
       if (s < steps) {
         stop = out.stop_requested && out.stop_requested();
         checkpoint_due = omp_get_wtime() - last_checkpoint >= out.checkpoint_interval_wall;
@@ -337,6 +345,10 @@ WheelTestResult run_wheel_test(const SoilBed& bed, const WheelSpec& wheel, const
      << " (tolerance " << p.slip_tolerance << "), "
      << (p.experiment == Experiment::kDigging ? "spin" : "speed") << " within "
      << 100 * result.worst_speed_error << " % (tolerance " << 100 * p.speed_tolerance << " %)";
+  if (result.stopped_early)
+    os << "; stopped early at t = " << result.window_end << " s: standard errors " << result.stats["drawbar_pull"].std_error
+       << " N and " << result.stats["torque"].std_error << " N m (targets " << p.target_pull_error << " N, "
+       << p.target_torque_error << " N m; 0: none)";
   result.tracking_message = os.str();
 
   // digging: the series at the stated times too (nearest sample)

@@ -66,6 +66,15 @@ struct WheelTestParams {
   // with min_periods 0 and less than one period, the window as given
   double window = 5.0;
   int min_periods = 2;
+  // early stop: with a target > 0, the run ends as soon as the window so far gives
+  // the drawbar pull's (and torque's) batch-means standard error at or below it, on two
+  // checks in a row (one check could be a low draw of a noisy error estimate). Checks
+  // fall at whole profile periods after window start + min_periods periods (rough), or
+  // every early_stop_check seconds after half the planned window (flat, digging);
+  // the window then ends there. Off (0) by default: the window is as planned.
+  double target_pull_error = 0.0;    // N
+  double target_torque_error = 0.0;  // N m
+  double early_stop_check = 0.25;    // s between checks on a flat bed
   double sample_interval = 1e-3;  // s between recorded samples
   double slip_tolerance = 0.01, speed_tolerance = 0.02;
   std::vector<double> report_times;  // digging: values at these times too
@@ -109,6 +118,7 @@ struct WheelTestResult {
   // wall_seconds: this process's stepping only, not the runs before a resume
   double simulated_time = 0.0, wall_seconds = 0.0;
   double window_start = 0.0, window_end = 0.0;
+  bool stopped_early = false;     // the targets were met before the planned end
   std::map<std::string, WindowStats> stats;  // drawbar_pull, torque, sinkage, slip, ...
   std::map<std::string, std::vector<double>> at_times;  // digging: torque, sinkage at report_times
   ControllerGains gains;          // as used (automatic ones resolved)
