@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <map>
 #include <memory>
+#include <numeric>
 #include <thread>
 
 #include "cli/app.hpp"
@@ -32,20 +33,47 @@ double estimated_spheres(const SceneFile& s) {
   return 0.57 * s.bed.width * s.bed.length * s.bed.depth / (M_PI / 6 * d3);
 }
 
-// Sphere-steps per core-second: measured on the runs in the database when there
-// are any, else 5e6 (results/reduced_runs.md: 9.7e6 on 2 cores with a full wheel).
-std::pair<double, std::string> measured_rate(const std::string& db_path) {
-  if (std::filesystem::exists(db_path)) {
-    SqliteDb db = SqliteDb::open(db_path, OpenMode::ReadOnly);
-    Statement q = db.prepare(
-        "SELECT SUM(r.soil_particles * r.simulated_time / p.value), SUM(r.wall_seconds * r.threads), COUNT(*) "
-        "FROM runs r JOIN run_params p ON p.run_id = r.id AND p.name = 'drive.dt' "
-        "WHERE r.status = 'done' AND r.wall_seconds > 0 AND r.resumed_from_step = 0");
-    if (q.step() && q.column_int64(2) > 0 && q.column_double(1) > 0)
-      return {q.column_double(0) / q.column_double(1),
-              fmt::format("measured on {} done runs in {}", q.column_int64(2), db_path)};
+// Core-seconds per step of a run with N soil spheres, c N^alpha: fitted by least
+// squares in log-log to the done runs in the database (their CPU seconds, or wall x
+// threads for runs recorded before CPU time was), so that the wheel's fixed share of
+// a small run and the cache misses of a large one are both in the measured scaling.
+// Fewer than 3 runs (or too narrow a range of N to fit a slope): alpha = 1 and c from
+// their mean rate; none: 5e6 sphere-steps per core-second (results/reduced_runs.md).
+struct CostModel {
+  double c = 1.0 / 5e6, alpha = 1.0;
+  std::string source = "no runs measured yet: assumed 5e6 sphere-steps per core-second";
+  double core_seconds_per_step(double spheres) const { return c * std::pow(spheres, alpha); }
+};
+
+CostModel measured_cost_model(const std::string& db_path) {
+  CostModel m;
+  if (!std::filesystem::exists(db_path)) return m;
+  SqliteDb db = SqliteDb::open(db_path, OpenMode::ReadOnly);
+  Statement q = db.prepare(
+      "SELECT r.soil_particles, COALESCE(r.cpu_seconds, r.wall_seconds * r.threads) / (r.simulated_time / p.value) "
+      "FROM runs r JOIN run_params p ON p.run_id = r.id AND p.name = 'drive.dt' "
+      "WHERE r.status = 'done' AND r.wall_seconds > 0 AND r.soil_particles > 0 AND r.resumed_from_step = 0");
+  std::vector<double> x, y;  // log N, log core-seconds per step
+  for (Statement& row : q.rows()) {
+    x.push_back(std::log(row.column_double(0)));
+    y.push_back(std::log(row.column_double(1)));
   }
-  return {5e6, "no runs measured yet: assumed 5e6 sphere-steps per core-second"};
+  const double n = static_cast<double>(x.size());
+  if (x.empty()) return m;
+  const double mx = std::accumulate(x.begin(), x.end(), 0.0) / n, my = std::accumulate(y.begin(), y.end(), 0.0) / n;
+  double sxx = 0, sxy = 0;
+  for (size_t k = 0; k < x.size(); ++k) {
+    sxx += (x[k] - mx) * (x[k] - mx);
+    sxy += (x[k] - mx) * (y[k] - my);
+  }
+  const bool fit = x.size() >= 3 && sxx / n > 0.25;  // N spread over more than a factor ~1.6
+  m.alpha = fit ? sxy / sxx : 1.0;
+  m.c = std::exp(my - m.alpha * mx);
+  double scatter = 0;
+  for (size_t k = 0; k < x.size(); ++k) scatter += std::pow(y[k] - std::log(m.c) - m.alpha * x[k], 2);
+  m.source = fmt::format("measured on {} done runs in {}: core-s per step = {:.3g} N^{:.2f}, scatter ×{:.2f}",
+                         x.size(), db_path, m.c, m.alpha, std::exp(std::sqrt(scatter / n)));
+  return m;
 }
 
 std::map<std::string, std::string> stored_statuses(const std::string& db_path) {
@@ -62,7 +90,7 @@ int plan(const PlanOptions& o, const CliStreams& io) {
   if (!loaded) return 2;
   const Study& study = *loaded;
   const auto statuses = stored_statuses(o.db);
-  const auto [rate, rate_source] = measured_rate(o.db);
+  const CostModel model = measured_cost_model(o.db);
   const std::filesystem::path beds = std::filesystem::path(o.work_dir) / "beds";
   Table t{{"run", "status", "bed", "sim s", "steps", "spheres~", "core-h~", "label"}, {}};
   double core_seconds = 0;
@@ -73,7 +101,7 @@ int plan(const PlanOptions& o, const CliStreams& io) {
     const terra::WheelTestParams& d = r.scene.drive;
     const double sim = d.rest_time + d.ramp_time + d.hold_time, steps = sim / d.dt;
     const double spheres = estimated_spheres(r.scene);
-    const double cost = spheres * steps / rate;
+    const double cost = model.core_seconds_per_step(spheres) * steps;
     if (status == "done") ++done;
     else core_seconds += cost;
     t.rows.push_back({r.id, status, r.bed_key.substr(0, 8), fmt::format("{:.2f}", sim), fmt::format("{:.0f}", steps),
@@ -87,6 +115,8 @@ int plan(const PlanOptions& o, const CliStreams& io) {
   const auto bed_list = study_beds(study);
   for (const auto& [key, run] : bed_list) cached += std::filesystem::exists(bed_path(beds, run->scene));
   const int cores = std::max(1u, std::thread::hardware_concurrency());
+  // -j N estimates for N workers, each as fast as one core here (a bigger node's
+  // projection); without it, this machine's cores
   const int jobs = o.jobs > 0 ? o.jobs : cores;
   fmt::print(io.out,
              "{} runs ({} done, {} to run{}); {} beds ({} cached in {}, {} to build)\n"
@@ -95,8 +125,8 @@ int plan(const PlanOptions& o, const CliStreams& io) {
              study.runs.size(), done, study.runs.size() - done,
              study.merged_duplicates ? fmt::format(", {} duplicates merged", study.merged_duplicates) : "",
              bed_list.size(), cached, beds.string(), bed_list.size() - cached, core_seconds / 3600,
-             core_seconds / std::max(1, std::min({jobs, cores, static_cast<int>(study.runs.size()) - done})) / 60,
-             jobs, rate_source);
+             core_seconds / std::max(1, std::min(jobs, static_cast<int>(study.runs.size()) - done)) / 60, jobs,
+             model.source);
   return 0;
 }
 
