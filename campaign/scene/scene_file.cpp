@@ -21,9 +21,9 @@ using D = Dimension;
 // the keys of each section: check_keys and study overrides (is_scene_key) use the same lists
 constexpr std::array<std::string_view, 5> kSections{"experiment", "wheel", "bed", "drive", "outputs"};
 constexpr std::array<std::string_view, 3> kWheelKeys{"type", "mass", "member_scale"};
-constexpr std::array<std::string_view, 11> kBedKeys{"width", "length", "depth", "amplitude", "wavenumber",
+constexpr std::array<std::string_view, 12> kBedKeys{"width", "length", "depth", "amplitude", "wavenumber",
                                                     "phase", "min_diameter", "max_diameter", "grain_scale",
-                                                    "seed", "block_side"};
+                                                    "shear_modulus_scale", "seed", "block_side"};
 constexpr std::array<std::string_view, 21> kDriveKeys{
     "forward_speed", "slip", "spin", "rest", "ramp", "hold", "window", "periods", "lead_in",
     "min_periods", "dt", "dt_fraction", "target_pull_error", "target_torque_error", "early_stop_check",
@@ -114,6 +114,12 @@ void read_bed(const YamlNode& bed, SceneFile& s) {
   s.block.max_diameter = quantity_or(bed, "max_diameter", D::kLength, typed(8e-3 * grain_scale));
   if (!(s.block.min_diameter > 0 && s.block.max_diameter >= s.block.min_diameter))
     bed.fail("needs 0 < min_diameter <= max_diameter");
+  // shear_modulus_scale g: the soil's G (Table 2, 24 MPa) times g, a common DEM
+  // economy (softer grains allow a longer step: T_R goes as 1/sqrt(G)) whose effect on
+  // the measured means the ladder can show; the bed and its key change with it
+  const double modulus_scale = quantity_or(bed, "shear_modulus_scale", D::kNone, 1.0);
+  positive(bed, "shear_modulus_scale", modulus_scale);
+  s.block.material.shear_modulus = typed(terra::paper_soil().shear_modulus * modulus_scale);
   s.block.seed = static_cast<std::uint64_t>(bed.optional<std::int64_t>("seed", 1));
   s.block.side = quantity_or(bed, "block_side", D::kLength, typed(0.025 * grain_scale));
   positive(bed, "block_side", s.block.side);
@@ -151,7 +157,7 @@ void read_drive(const YamlNode& drive, SceneFile& s) {
     if (!(f > 0 && f <= d.max_rayleigh_fraction))
       fraction->fail(fmt::format("must be in (0, {}] (the largest fraction of the Rayleigh time the engine accepts)",
                                  d.max_rayleigh_fraction));
-    d.dt = typed(f * dem::rayleigh_time(terra::paper_soil(), 0.5 * s.block.min_diameter));
+    d.dt = typed(f * dem::rayleigh_time(s.block.material, 0.5 * s.block.min_diameter));
   } else {
     d.dt = quantity_or(drive, "dt", D::kTime, 3e-5);
   }
@@ -264,6 +270,9 @@ std::vector<std::pair<std::string, std::string>> physics_fields(const SceneFile&
   };
   // keys added after the first studies ran enter only when set away from their default,
   // so the ids of every run before them stay valid
+  const double modulus_scale = s.block.material.shear_modulus / terra::paper_soil().shear_modulus;
+  if (s.block.material.shear_modulus != terra::paper_soil().shear_modulus)
+    fields.emplace_back("bed.shear_modulus_scale", exact(typed(modulus_scale)));
   if (d.target_pull_error > 0 || d.target_torque_error > 0) {
     fields.emplace_back("drive.target_pull_error", exact(d.target_pull_error));
     fields.emplace_back("drive.target_torque_error", exact(d.target_torque_error));

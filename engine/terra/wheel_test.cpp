@@ -317,6 +317,7 @@ WheelTestResult run_wheel_test(const SoilBed& bed, const WheelSpec& wheel, const
   result.simulated_time = world.state().time;
   result.escaped_grains = world.retired_count();
   result.wall_seconds = omp_get_wtime() - wall_start;
+  result.stage_seconds = world.stage_times();
   result.completed = result.status.ok() && !result.interrupted;
   if (result.interrupted) return result;  // statistics of a part of the run would mislead
   if (result.completed && out.checkpoint) std::filesystem::remove(*out.checkpoint);

@@ -117,6 +117,7 @@ struct WheelTestResult {
   int escaped_grains = 0;         // thrown off the bed and retired (frozen) on the way
   // wall_seconds: this process's stepping only, not the runs before a resume
   double simulated_time = 0.0, wall_seconds = 0.0;
+  dem::StageTimes stage_seconds;  // where this process's stepping went (World::stage_times)
   double window_start = 0.0, window_end = 0.0;
   bool stopped_early = false;     // the targets were met before the planned end
   std::map<std::string, WindowStats> stats;  // drawbar_pull, torque, sinkage, slip, ...
