@@ -15,6 +15,7 @@ add_library(campaign_core STATIC
   scene/scene_file.cpp
   store/campaign_store.cpp
   store/schema.cpp
+  store/series_samples.cpp
   store/sqlite_db.cpp
   study/study.cpp
   study/units.cpp

@@ -5,8 +5,12 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <optional>
+
+#include <fmt/format.h>
 
 #include "store/schema.hpp"
+#include "store/series_samples.hpp"
 
 namespace campaign {
 
@@ -107,7 +111,15 @@ void CampaignStore::mark_running(const std::string& id, int threads) {
 }
 
 void CampaignStore::record_outcome(const std::string& id, const RunOutcome& o, double attempt_wall) {
+  // read before the transaction: a series that cannot be read leaves the run done without
+  // samples (plot names it), it does not lose the run
+  std::optional<SeriesSamples> samples;
+  if (o.status == "done" && !o.series_file.empty() && std::filesystem::exists(o.series_file)) try {
+      samples = downsample(terra::read_time_series(o.series_file));
+    } catch (const std::exception&) {
+    }
   Transaction t(db_);
+  if (samples) store_series_samples(db_, id, *samples);
   db_.prepare("DELETE FROM metrics WHERE run_id = ?").bind(1, id).run();
   Statement m = db_.prepare("INSERT INTO metrics(run_id, quantity, statistic, value) VALUES(?,?,?,?)");
   for (const auto& [quantity, stats] : o.metrics)
@@ -138,6 +150,17 @@ void CampaignStore::record_outcome(const std::string& id, const RunOutcome& o, d
   text_or_null(u, 19, o.series_file);
   u.bind(20, id).run();
   t.commit();
+}
+
+std::vector<std::string> runs_not_done(SqliteDb& db, const std::string& study, const std::string& preset) {
+  Statement q = db.prepare(
+      "SELECT r.id, m.label, r.status FROM study_runs m JOIN runs r ON r.id = m.run_id "
+      "WHERE m.study = ? AND m.preset = ? AND r.status != 'done' ORDER BY m.position");
+  q.bind(1, study).bind(2, preset);
+  std::vector<std::string> out;
+  for (Statement& row : q.rows())
+    out.push_back(fmt::format("{} ({}, {})", row.column_text(0), row.column_text(1), row.column_text(2)));
+  return out;
 }
 
 void CampaignStore::record_failure(const std::string& id, const std::string& status, const std::string& error,

@@ -52,6 +52,10 @@ class CampaignStore {
   SqliteDb db_;
 };
 
+// Runs of the study's preset that are not done, as "id (label, status)": what a table
+// or figure of the study lacks.
+std::vector<std::string> runs_not_done(SqliteDb& db, const std::string& study, const std::string& preset);
+
 // The host name, for the runs table.
 std::string host_name();
 

@@ -91,9 +91,21 @@ WHERE r.status = 'done' AND x.quantity IN ('drawbar_pull', 'torque')
 GROUP BY m.study, m.preset, r.id, x.quantity;
 )sql";
 
+// Downsampled time series of done runs (store/series_samples.hpp), so figures of
+// series come from the database alone: the HDF5 files stay in the work folder.
+constexpr std::string_view kSeriesSamples = R"sql(
+CREATE TABLE series_samples(
+  run_id TEXT NOT NULL REFERENCES runs(id),
+  row INTEGER NOT NULL,             -- 0, 1, ... in time order
+  source_rows INTEGER NOT NULL,     -- how many rows of the run's series this one is the mean of
+  time REAL, x REAL, z REAL, drawbar_pull REAL, torque REAL, sinkage REAL, slip REAL,
+  PRIMARY KEY(run_id, row)) WITHOUT ROWID;  -- rows stored once, in key order
+)sql";
+
 constexpr std::array kMigrations{
     Migration{1, kTables},
     Migration{2, kViews},
+    Migration{3, kSeriesSamples},
 };
 
 }  // namespace
