@@ -3,11 +3,19 @@ add_library(campaign_core STATIC
   cli/app.cpp
   cli/export_command.cpp
   cli/plan_command.cpp
+  cli/plot_command.cpp
   cli/query_command.cpp
   cli/run_command.cpp
   cli/run_one_command.cpp
   cli/status_command.cpp
   cli/worker_command.cpp
+  plot/data.cpp
+  plot/maps.cpp
+  plot/registry.cpp
+  plot/render.cpp
+  plot/series.cpp
+  plot/slip_curve.cpp
+  plot/spreads.cpp
   report/table.cpp
   run/coordinator.cpp
   run/outcome.cpp

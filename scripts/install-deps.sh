@@ -7,10 +7,18 @@ packages=(
   build-essential cmake pkg-config git
   libeigen3-dev libsqlite3-dev sqlite3 libyaml-cpp-dev libhdf5-dev
   catch2 libcli11-dev libfmt-dev python3
+  # campaign plot: gnuplot-nox has the pngcairo and svg terminals without X or Qt
+  # (gnuplot-qt and gnuplot-x11 pull in a GUI stack); DejaVu is the figures' font
+  gnuplot-nox fonts-dejavu-core
 )
 # Optional extras: LIGGGHTS for the cross-check against the paper's engine.
 if [[ "${WHEELSOIL_WITH_LIGGGHTS:-0}" == "1" ]]; then
   packages+=(liggghts)
+fi
+# Optional extras: ParaView for scripts/render_snapshot.py (large); Debian's ParaView
+# renders through X only, so xvfb gives it a display on a headless machine.
+if [[ "${WHEELSOIL_WITH_PARAVIEW:-0}" == "1" ]]; then
+  packages+=(paraview python3-paraview xvfb xauth)
 fi
 
 missing=()

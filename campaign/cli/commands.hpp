@@ -14,6 +14,7 @@ Subcommand add_run_command(CLI::App& parent, const CliStreams& streams);
 Subcommand add_status_command(CLI::App& parent, const CliStreams& streams);
 Subcommand add_query_command(CLI::App& parent, const CliStreams& streams);
 Subcommand add_export_command(CLI::App& parent, const CliStreams& streams);
+Subcommand add_plot_command(CLI::App& parent, const CliStreams& streams);
 Subcommand add_run_one_command(CLI::App& parent, const CliStreams& streams);
 Subcommand add_worker_command(CLI::App& parent, const CliStreams& streams);
 
@@ -21,6 +22,12 @@ Subcommand add_worker_command(CLI::App& parent, const CliStreams& streams);
 // printing "campaign <command>: file:line:column: ..." on err.
 std::optional<Study> load_study_or_report(const std::string& command, const std::string& file,
                                           const std::string& preset, std::ostream& err);
+
+// A study argument (a file, or a name in the database) as its name; sets preset to the
+// file's default preset (or "default" for a name) when empty. Nothing after reporting
+// a bad file on err.
+std::optional<std::string> study_name_or_report(const std::string& command, const std::string& study,
+                                                std::string& preset, std::ostream& err);
 
 // --db with its default (campaign.db in the working folder), for every command that reads it.
 void add_store_options(CLI::App& cmd, std::string& db);

@@ -32,18 +32,6 @@ std::string with_error(double v, double se, int digits) {
 }
 double column(Statement& row, int c) { return row.column_is_null(c) ? NAN : row.column_double(c); }
 
-// Runs of the study's preset that are not done: what a table lacks.
-std::vector<std::string> missing_runs(SqliteDb& db, const std::string& study, const std::string& preset) {
-  Statement q = db.prepare(
-      "SELECT r.id, m.label, r.status FROM study_runs m JOIN runs r ON r.id = m.run_id "
-      "WHERE m.study = ? AND m.preset = ? AND r.status != 'done' ORDER BY m.position");
-  q.bind(1, study).bind(2, preset);
-  std::vector<std::string> out;
-  for (Statement& row : q.rows())
-    out.push_back(fmt::format("{} ({}, {})", row.column_text(0), row.column_text(1), row.column_text(2)));
-  return out;
-}
-
 // Figs. 12b, 13b: for each slip, amplitude x wavenumber of the change against the flat control.
 void percent_change(SqliteDb& db, const ExportOptions& o, const std::string& study, std::ostream& out) {
   const TableFormat f = table_format(o.format);
@@ -173,15 +161,9 @@ int export_table(ExportOptions o, const CliStreams& io) {
     fmt::print(io.err, "campaign export: no database {} (pass --db)\n", o.db);
     return 2;
   }
-  std::string name = o.study;
-  if (std::filesystem::is_regular_file(o.study)) {
-    const std::optional<Study> s = load_study_or_report("export", o.study, o.preset, io.err);
-    if (!s) return 2;
-    name = s->name;
-    o.preset = s->preset;
-  } else if (o.preset.empty()) {
-    o.preset = "default";
-  }
+  const std::optional<std::string> study = study_name_or_report("export", o.study, o.preset, io.err);
+  if (!study) return 2;
+  const std::string& name = *study;
   try {
     table_format(o.format);
     SqliteDb db = SqliteDb::open(o.db, OpenMode::ReadOnly);
@@ -192,7 +174,7 @@ int export_table(ExportOptions o, const CliStreams& io) {
     else if (o.table == "spread") spread(db, o, name, out);
     else if (o.table == "slip-curve") slip_curve(db, o, name, out);
     else series(db, o, name, out);
-    const auto missing = missing_runs(db, name, o.preset);
+    const auto missing = runs_not_done(db, name, o.preset);
     if (!missing.empty())
       fmt::print(io.err, "campaign export: {} run(s) of {} preset {} are not done, their cells are '-': {}\n",
                  missing.size(), name, o.preset, fmt::join(missing, "; "));

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <fmt/ostream.h>
+#include <filesystem>
 #include <memory>
 
 #include "cli/app.hpp"
@@ -38,6 +39,18 @@ std::optional<Study> load_study_or_report(const std::string& command, const std:
     fmt::print(err, "campaign {}: {}\n", command, e.what());
     return std::nullopt;
   }
+}
+
+std::optional<std::string> study_name_or_report(const std::string& command, const std::string& study,
+                                                std::string& preset, std::ostream& err) {
+  if (!std::filesystem::is_regular_file(study)) {
+    if (preset.empty()) preset = "default";
+    return study;
+  }
+  const std::optional<Study> s = load_study_or_report(command, study, preset, err);
+  if (!s) return std::nullopt;
+  preset = s->preset;
+  return s->name;
 }
 
 void add_store_options(CLI::App& cmd, std::string& db) {

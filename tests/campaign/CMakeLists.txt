@@ -14,3 +14,5 @@ wheelsoil_add_test(test_campaign_store LABEL campaign SOURCES test_campaign_stor
 wheelsoil_add_test(test_campaign_run LABEL campaign SOURCES test_campaign_run.cpp LIBS campaign_core)
 add_dependencies(test_campaign_run campaign)
 target_compile_definitions(test_campaign_run PRIVATE CAMPAIGN_EXE="$<TARGET_FILE:campaign>")
+# Runs gnuplot (installed by scripts/install-deps.sh) on figures of known rows.
+wheelsoil_add_test(test_campaign_plot LABEL campaign SOURCES test_campaign_plot.cpp LIBS campaign_core)

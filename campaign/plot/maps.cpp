@@ -1,0 +1,92 @@
+// Figs. 12b, 13b: the change of mean drawbar pull or torque of each rough profile
+// against the flat control, amplitude x wavenumber, one panel per slip, from the
+// percent_change view (the numbers `campaign export --table percent-change` prints).
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "plot/data.hpp"
+#include "plot/figures.hpp"
+
+namespace campaign::plot {
+
+namespace {
+
+struct Cell {
+  double amplitude, wavenumber, pct, se;
+};
+
+}  // namespace
+
+std::string applies_to_rough(PlotContext& ctx) {
+  return count_runs(ctx, "amplitude > 0") > 0 ? "" : "the study has no rough-profile runs (bed.amplitude > 0)";
+}
+
+Drawing percent_change_map(PlotContext& ctx, const Quantity& q) {
+  const std::string figure = "percent-change-" + q.slug;
+  Statement rows = ctx.db.prepare(fmt::format(
+      "SELECT slip, amplitude, wavenumber, {0}_pct, {0}_pct_se FROM percent_change "
+      "WHERE study = ? AND preset = ? ORDER BY slip, amplitude, wavenumber", q.column));
+  rows.bind(1, ctx.study).bind(2, ctx.preset);
+  std::map<double, std::vector<Cell>> by_slip;
+  std::set<double> amplitudes, wavenumbers;
+  for (Statement& r : rows.rows()) {
+    by_slip[r.column_double(0)].push_back(
+        {r.column_double(1), r.column_double(2), value_or_nan(r, 3), value_or_nan(r, 4)});
+    amplitudes.insert(r.column_double(1));
+    wavenumbers.insert(r.column_double(2));
+  }
+  if (by_slip.empty())
+    missing(ctx, figure, "no rough run has a done flat control of the same slip (view percent_change is empty)");
+  const auto index = [](const std::set<double>& s, double v) { return std::distance(s.begin(), s.find(v)); };
+
+  std::ofstream out = data_file(ctx, figure + ".dat",
+                                "wavenumber index, amplitude index, wavenumber rad/m, amplitude mm, change %, "
+                                "standard error %, 1 if |change| >= 2 SE (distinguishable from zero); one block per slip");
+  double largest = 5;
+  for (const auto& [slip, cells] : by_slip) {
+    out << "\n\n# slip " << slip << '\n';
+    for (const Cell& c : cells) {
+      const bool clear = std::isfinite(c.se) && std::abs(c.pct) >= 2 * c.se;
+      out << index(wavenumbers, c.wavenumber) << ' ' << index(amplitudes, c.amplitude) << ' ' << dat(c.wavenumber)
+          << ' ' << dat(1e3 * c.amplitude) << ' ' << dat(c.pct) << ' ' << dat(c.se) << ' ' << (clear ? 1 : 0) << '\n';
+      if (std::isfinite(c.pct)) largest = std::max(largest, std::abs(c.pct));
+    }
+  }
+  const double range = 5 * std::ceil(largest / 5);
+
+  Drawing d;
+  d.width = 380 * static_cast<int>(by_slip.size()) + 120;
+  d.height = 460;
+  std::string xtics, ytics;
+  for (double w : wavenumbers) xtics += fmt::format("{}\"{:g}\" {}", xtics.empty() ? "" : ", ", w, index(wavenumbers, w));
+  for (double a : amplitudes) ytics += fmt::format("{}\"{:g}\" {}", ytics.empty() ? "" : ", ", 1e3 * a, index(amplitudes, a));
+  d.body = fmt::format(
+      "set multiplot layout 1,{} title {}\n"
+      "set palette defined (-1 \"#2166ac\", 0 \"#f7f7f7\", 1 \"#b2182b\")\n"
+      "set cbrange [{}:{}]\nset cblabel \"change against flat (%)\"\n"
+      "set xtics ({})\nset ytics ({})\nset xrange [-0.5:{}.5]\nset yrange [-0.5:{}.5]\n"
+      "set xlabel \"ωp (rad/m; the paper's \\\"cycles/m\\\")\"\nset ylabel \"amplitude A (mm)\"\n"
+      "set style fill solid 1.0 border lc \"gray40\"\nset key off\n",
+      by_slip.size(),
+      quoted(fmt::format("{}: mean {} of each rough run against the flat control of its slip, % "
+                         "(hatched, ~: |change| < 2 standard errors)",
+                         ctx.study, q.label)),
+      -range, range, xtics, ytics, wavenumbers.size() - 1, amplitudes.size() - 1);
+  int block = 0;
+  for (const auto& [slip, cells] : by_slip) {
+    d.body += fmt::format(
+        "set title \"slip {:.2f}\"\n"
+        "plot \"{}.dat\" index {} using 1:2:(0.5):(0.5):5 with boxxyerror lc palette, \\\n"
+        "  \"\" index {} using 1:($7 == 0 ? $2 : NaN):(0.5):(0.5) with boxxyerror fs transparent pattern 4 noborder "
+        "lc \"#777777\", \\\n"
+        "  \"\" index {} using 1:2:(sprintf(\"%+.1f\\n±%.1f%s\", $5, $6, $7 == 1 ? \"\" : \" ~\")) with labels\n",
+        slip, figure, block, block, block);
+    ++block;
+  }
+  d.notes.push_back(fmt::format("{}: from view percent_change (as campaign export --table percent-change)", figure));
+  if (const std::string n = not_done_note(ctx); !n.empty()) d.notes.push_back(figure + ": " + n);
+  return d;
+}
+
+}  // namespace campaign::plot

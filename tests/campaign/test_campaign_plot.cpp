@@ -1,0 +1,254 @@
+// `campaign plot` on a small database of known rows: every figure is a valid PNG and
+// SVG drawn by gnuplot, series samples are stored from a work folder's series file,
+// and a figure of a study without its data names the runs it lacks. Needs gnuplot
+// (scripts/install-deps.sh installs gnuplot-nox).
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "cli_runner.hpp"
+#include "store/campaign_store.hpp"
+#include "store/series_samples.hpp"
+
+using Catch::Matchers::Contains;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string tmp(const std::string& name) { return std::string(WHEELSOIL_TEST_TMP) + "/" + name; }
+
+std::string read(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The PNG signature, then the IHDR chunk: width and height big-endian at bytes 16 and 20.
+void check_png(const fs::path& file) {
+  INFO(file);
+  const std::string png = read(file);
+  REQUIRE(png.size() > 33);
+  CHECK(png.substr(0, 8) == std::string("\x89PNG\r\n\x1a\n", 8));
+  CHECK(png.substr(12, 4) == "IHDR");
+  const auto be32 = [&](std::size_t at) {
+    return (std::uint32_t(std::uint8_t(png[at])) << 24) | (std::uint32_t(std::uint8_t(png[at + 1])) << 16) |
+           (std::uint32_t(std::uint8_t(png[at + 2])) << 8) | std::uint32_t(std::uint8_t(png[at + 3]));
+  };
+  CHECK(be32(16) >= 400);
+  CHECK(be32(20) >= 300);
+}
+
+void check_svg(const fs::path& file) {
+  INFO(file);
+  const std::string svg = read(file);
+  CHECK_THAT(svg, Contains("<?xml"));
+  CHECK_THAT(svg, Contains("<svg"));
+  CHECK_THAT(svg, Contains("</svg>"));
+}
+
+// 2 amplitudes x 2 wavenumbers x 2 slips, and the flat control of each slip
+const char* kRough = R"(study: plot_rough
+scene:
+  experiment: rough_drive
+  wheel: {type: mer}
+  bed: {width: 0.2 m, length: 0.5 m, depth: 0.04 m}
+  drive: {slip: 0.3, hold: 3 s}
+matrix:
+  - product: {bed.amplitude: [5 mm, 10 mm], bed.wavenumber: [32.2, 64.4], drive.slip: [0.05, 0.3]}
+  - rows: [{drive.slip: 0.05}, {drive.slip: 0.3}]
+)";
+const char* kSweep = R"(study: plot_sweep
+scene:
+  experiment: slip_drive
+  wheel: {type: ding}
+  bed: {width: 0.2 m, length: 0.5 m, depth: 0.04 m}
+matrix:
+  product: {drive.slip: [0.05, 0.3, 0.55]}
+)";
+const char* kDigging = R"(study: plot_digging
+scene:
+  experiment: digging
+  wheel: {type: mer}
+  bed: {width: 0.2 m, length: 0.5 m, depth: 0.04 m}
+)";
+
+campaign::RunOutcome outcome(double dp, double torque) {
+  campaign::RunOutcome o;
+  o.status = "done";
+  o.simulated_time = 3.0;
+  o.window_start = 1.0;
+  o.window_end = 3.0;
+  o.metrics["drawbar_pull"] = {{"mean", dp}, {"std_error", 0.5}, {"min", dp - 3}, {"p25", dp - 1},
+                               {"p50", dp},  {"p75", dp + 1},    {"max", dp + 4}};
+  o.metrics["torque"] = {{"mean", torque}, {"std_error", 0.1}, {"min", torque - 1}, {"p25", torque - 0.3},
+                         {"p50", torque},  {"p75", torque + 0.2}, {"max", torque + 1}};
+  o.metrics["sinkage"] = {{"mean", 0.01}, {"std_error", 0.001}};
+  return o;
+}
+
+// 3000 rows over 3 s at 0.1 m/s, as a run's series file holds them.
+terra::TimeSeries synthetic_series(double amplitude, double wavenumber) {
+  terra::TimeSeries s;
+  for (const char* name : {"time", "x", "z", "drawbar_pull", "torque", "sinkage", "slip", "contacts"})
+    s.columns.push_back({name, "", ""});
+  s.values.resize(s.columns.size());
+  for (int k = 0; k < 3000; ++k) {
+    const double t = 1e-3 * k, x = 0.1 * t, profile = amplitude * std::sin(wavenumber * x);
+    const double sinkage = 0.01 + 0.3 * profile;
+    const double row[] = {t, x, profile - sinkage + 0.125, 10 + 5 * std::sin(40 * t), 3 + std::cos(40 * t), sinkage,
+                          0.3, 100.0};
+    for (std::size_t c = 0; c < s.columns.size(); ++c) s.values[c].push_back(row[c]);
+  }
+  return s;
+}
+
+// The three studies in one database, every run done; series for all but `without_series`.
+std::string known_database(const std::string& name, const std::string& without_series = "") {
+  const std::string db = tmp(name + ".db");
+  fs::remove(db);
+  campaign::CampaignStore store = campaign::CampaignStore::open(db);
+  int k = 0;
+  for (const char* text : {kRough, kSweep, kDigging}) {
+    const std::string file = test_cli::write_file(name + "_" + std::to_string(k++) + ".yaml", text);
+    const campaign::Study study = campaign::load_study(file);
+    store.register_study(study);
+    for (const campaign::StudyRun& r : study.runs) {
+      const double a = r.scene.bed.profile.amplitude, slip = r.scene.drive.slip;
+      store.record_outcome(r.id, outcome(20 * slip - 2 + 300 * a, 4 * slip + 100 * a * (slip < 0.1 ? 1 : -1)), 1);
+      if (r.id == without_series) continue;
+      campaign::Transaction t(store.db());  // one commit, not one per row
+      campaign::store_series_samples(store.db(), r.id,
+                                     campaign::downsample(synthetic_series(a, r.scene.bed.profile.wavenumber)));
+      t.commit();
+    }
+  }
+  return db;
+}
+
+}  // namespace
+
+TEST_CASE("series samples: means of consecutive rows, at most the cap", "[plot][store]") {
+  const terra::TimeSeries s = synthetic_series(0.01, 32.2);
+  const campaign::SeriesSamples d = campaign::downsample(s, 2000);
+  REQUIRE(d.rows.size() == 1500);  // 3000 rows in pairs
+  CHECK(d.source_rows.front() == 2);
+  CHECK(d.rows[0][0] == Approx(0.0005));          // time: mean of 0 and 0.001
+  CHECK(d.rows[10][6] == Approx(0.3));            // slip
+  const campaign::SeriesSamples odd = campaign::downsample(s, 7);  // 7 rows of 429, the last of 426
+  CHECK(odd.rows.size() == 7);
+  CHECK(odd.source_rows.back() == 3000 - 6 * 429);
+}
+
+TEST_CASE("campaign plot draws every figure a study's data supports, as PNG and SVG", "[plot]") {
+  const std::string db = known_database("plot_all");
+  const std::string rough = tmp("plot_all_0.yaml");
+  const fs::path out = tmp("plot_all_rough");
+  fs::remove_all(out);
+  const test_cli::Result r = test_cli::run({"plot", rough, "--db", db, "--out", out.string()});
+  INFO(r.out << r.err);
+  REQUIRE(r.code == 0);
+  for (const char* figure : {"percent-change-drawbar-pull", "percent-change-torque", "spread-drawbar-pull",
+                             "spread-torque", "profile-period", "wheel-path", "slip-curve"}) {
+    INFO(figure);
+    CHECK_THAT(r.out, Contains(std::string("drew ") + figure));
+    check_png(out / (std::string(figure) + ".png"));
+    check_svg(out / (std::string(figure) + ".svg"));
+    CHECK(fs::file_size(out / (std::string(figure) + ".gp")) > 0);  // kept for editing
+  }
+  CHECK_THAT(r.out, Contains("skipped digging: the study has no digging runs"));
+  // the flat controls are the paper's flat MER runs: its published means are drawn beside them
+  CHECK_THAT(read(out / "slip-curve.gp"), Contains("Smith & Peng 2013"));
+  CHECK_THAT(read(out / "slip-curve-paper.dat"), Contains("0.3 8.56 3.45"));
+  // the map's cells are the percent_change view's: slip 0.05, A 5 mm: dp 0.5 vs flat -1 -> +150 %
+  CHECK_THAT(read(out / "percent-change-drawbar-pull.dat"), Contains("0 0 32.2 5 150 "));
+
+  for (const auto& [study, figure] : {std::pair{"plot_all_1.yaml", "slip-curve"}, {"plot_all_2.yaml", "digging"}}) {
+    const fs::path dir = tmp(std::string("plot_all_") + figure);
+    const test_cli::Result one = test_cli::run({"plot", tmp(study), "--figure", figure, "--db", db, "--out", dir.string()});
+    INFO(one.out << one.err);
+    REQUIRE(one.code == 0);
+    check_png(dir / (std::string(figure) + ".png"));
+    check_svg(dir / (std::string(figure) + ".svg"));
+  }
+}
+
+TEST_CASE("campaign plot stores missing series samples from the work folder's series file", "[plot][store]") {
+  const campaign::Study study = campaign::load_study(test_cli::write_file("plot_fill_0.yaml", kRough));
+  const std::string id = study.runs.front().id;
+  const std::string db = known_database("plot_fill", id);
+  const fs::path work = tmp("plot_fill_work");
+  fs::remove_all(work);
+  fs::create_directories(work / "runs" / id);
+  {
+    const terra::TimeSeries s = synthetic_series(0.005, 32.2);
+    std::vector<terra::SeriesColumn> columns = s.columns;
+    terra::TimeSeriesWriter w(work / "runs" / id / "series.h5", columns);
+    for (std::size_t k = 0; k < s.rows(); ++k) {
+      std::vector<double> row;
+      for (const auto& c : s.values) row.push_back(c[k]);
+      w.append(row);
+    }
+  }
+  const fs::path out = tmp("plot_fill_out");
+  const test_cli::Result r = test_cli::run({"plot", tmp("plot_fill_0.yaml"), "--figure", "profile-period", "--db", db,
+                                            "--out", out.string(), "--work-dir", work.string(), "--run", id});
+  INFO(r.out << r.err);
+  REQUIRE(r.code == 0);
+  CHECK_THAT(r.out, Contains("stored the series samples of 1 run(s)"));
+  const test_cli::Result n =
+      test_cli::run({"query", "--db", db, "--csv", "SELECT COUNT(*) FROM series_samples WHERE run_id = '" + id + "'"});
+  CHECK(n.out == "COUNT(*)\n1500\n");
+  check_png(out / "profile-period.png");
+}
+
+TEST_CASE("campaign plot names the runs a figure lacks and draws nothing", "[plot]") {
+  const std::string db = tmp("plot_missing.db");
+  fs::remove(db);
+  const std::string rough = test_cli::write_file("plot_missing.yaml", kRough);
+  const campaign::Study study = campaign::load_study(rough);
+  {
+    campaign::CampaignStore store = campaign::CampaignStore::open(db);
+    store.register_study(study);
+  }
+  const fs::path out = tmp("plot_missing_out");
+  fs::remove_all(out);
+  const test_cli::Result r =
+      test_cli::run({"plot", rough, "--figure", "percent-change-torque", "--db", db, "--out", out.string()});
+  CHECK(r.code == 3);
+  CHECK_THAT(r.err, Contains("10 run(s) of plot_rough preset base are not done"));
+  CHECK_THAT(r.err, Contains(study.runs.front().id));
+  CHECK_FALSE(fs::exists(out / "percent-change-torque.png"));
+
+  const test_cli::Result all = test_cli::run({"plot", rough, "--db", db, "--out", out.string()});
+  CHECK(all.code == 3);
+  CHECK_THAT(all.out, Contains("skipped wheel-path"));
+  CHECK_THAT(all.err, Contains("no figure of plot_rough preset base has its data"));
+
+  const test_cli::Result digging = test_cli::run({"plot", rough, "--figure", "digging", "--db", db});
+  CHECK(digging.code == 3);
+  CHECK_THAT(digging.err, Contains("digging does not apply"));
+}
+
+TEST_CASE("campaign plot: --list, an unknown figure, and a gnuplot that fails name what is wrong", "[plot]") {
+  const test_cli::Result list = test_cli::run({"plot", "--list"});
+  CHECK(list.code == 0);
+  CHECK_THAT(list.out, Contains("percent-change-drawbar-pull"));
+  CHECK_THAT(list.out, Contains("accuracy-cost"));
+  const test_cli::Result unknown = test_cli::run({"plot", "x", "--figure", "nope"});
+  CHECK(unknown.code == 2);
+  CHECK_THAT(unknown.err, Contains("no figure 'nope'"));
+
+  const std::string db = known_database("plot_fail");
+  const fs::path out = tmp("plot_fail_out");
+  const test_cli::Result failing = test_cli::run({"plot", tmp("plot_fail_0.yaml"), "--figure", "spread-torque", "--db",
+                                                  db, "--out", out.string(), "--gnuplot", "false"});
+  CHECK(failing.code == 2);
+  CHECK_THAT(failing.err, Contains("gnuplot failed (exit 1) on " + (out / "spread-torque.gp").string()));
+  const test_cli::Result absent = test_cli::run({"plot", tmp("plot_fail_0.yaml"), "--figure", "spread-torque", "--db",
+                                                 db, "--out", out.string(), "--gnuplot", "/nonexistent/gnuplot"});
+  CHECK(absent.code == 2);
+  CHECK_THAT(absent.err, Contains("could not run /nonexistent/gnuplot"));
+}
