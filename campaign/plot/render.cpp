@@ -77,6 +77,7 @@ void render(const Figure& figure, const PlotContext& ctx, const Drawing& d, cons
   if (code != 0)
     throw std::runtime_error(
         fmt::format("gnuplot failed (exit {}) on {}:\n{}", code, script.string(), tail(log)));
+  if (std::filesystem::file_size(log) == 0) std::filesystem::remove(log);
   for (const char* ext : {".png", ".svg"}) {
     const std::filesystem::path image = ctx.out_dir / (name + ext);
     if (!std::filesystem::exists(image) || std::filesystem::file_size(image) == 0)

@@ -48,16 +48,16 @@ Drawing slip_curve(PlotContext& ctx) {
   }
   const auto published = [&](int column) {
     return mer_flat ? fmt::format(", \"slip-curve-paper.dat\" using 1:{} with points pt 7 ps 1.5 lc \"#b2182b\" "
-                                  "title \"Smith & Peng 2013 (MER, flat, 0.1 m/s)\"", column)
+                                  "title \"Smith & Peng 2013\"", column)
                     : std::string();
   };
   d.body = fmt::format(
-      "set multiplot layout 1,3 title {}\nset grid\nset key top left Left reverse opaque\nset xlabel \"slip\"\n"
+      "set multiplot layout 1,3 title {}\nset grid\nset key top left Left reverse\nset offsets graph 0.03, graph 0.03, graph 0.08, graph 0.08\nset xlabel \"slip\"\n"
       "set ylabel \"drawbar pull (N)\"\nplot \"slip-curve.dat\" using 1:2:3 with yerrorlines lw 1.5 pt 5 lc \"#2166ac\" title \"this study\"{}\n"
       "set ylabel \"sinkage (mm)\"\nplot \"slip-curve.dat\" using 1:4:5 with yerrorlines lw 1.5 pt 5 lc \"#2166ac\" title \"this study\"\n"
       "set ylabel \"driving torque (N m)\"\nplot \"slip-curve.dat\" using 1:6:7 with yerrorlines lw 1.5 pt 5 lc \"#2166ac\" title \"this study\"{}\n",
-      quoted(fmt::format("{}: flat-soil means over the averaging window against slip (error bars: one standard error)",
-                         ctx.study)),
+      quoted(fmt::format("{}: flat-soil means over the averaging window against slip (error bars: one standard "
+                         "error){}", ctx.study, mer_flat ? "; Smith & Peng 2013: MER wheel, flat, 0.1 m/s (PAPER.md §7)" : "")),
       published(2), published(3));
   if (!mer_flat)
     d.notes.push_back("slip-curve: PAPER.md gives no numbers for the smooth sweep (Fig. 5), so no published points");

@@ -14,7 +14,7 @@
 
 namespace campaign {
 
-inline constexpr std::size_t kMaxSeriesRows = 2000;
+inline constexpr std::size_t kMaxSeriesRows = 1000;
 // The series columns kept, in the table's column order.
 inline constexpr std::array<const char*, 7> kSampledColumns{"time",   "x",       "z",   "drawbar_pull",
                                                             "torque", "sinkage", "slip"};

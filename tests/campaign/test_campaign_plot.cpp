@@ -132,10 +132,10 @@ std::string known_database(const std::string& name, const std::string& without_s
 
 TEST_CASE("series samples: means of consecutive rows, at most the cap", "[plot][store]") {
   const terra::TimeSeries s = synthetic_series(0.01, 32.2);
-  const campaign::SeriesSamples d = campaign::downsample(s, 2000);
-  REQUIRE(d.rows.size() == 1500);  // 3000 rows in pairs
-  CHECK(d.source_rows.front() == 2);
-  CHECK(d.rows[0][0] == Approx(0.0005));          // time: mean of 0 and 0.001
+  const campaign::SeriesSamples d = campaign::downsample(s, 1000);
+  REQUIRE(d.rows.size() == 1000);  // 3000 rows in threes
+  CHECK(d.source_rows.front() == 3);
+  CHECK(d.rows[0][0] == Approx(0.001));           // time: mean of 0, 0.001 and 0.002
   CHECK(d.rows[10][6] == Approx(0.3));            // slip
   const campaign::SeriesSamples odd = campaign::downsample(s, 7);  // 7 rows of 429, the last of 426
   CHECK(odd.rows.size() == 7);
@@ -200,7 +200,7 @@ TEST_CASE("campaign plot stores missing series samples from the work folder's se
   CHECK_THAT(r.out, Contains("stored the series samples of 1 run(s)"));
   const test_cli::Result n =
       test_cli::run({"query", "--db", db, "--csv", "SELECT COUNT(*) FROM series_samples WHERE run_id = '" + id + "'"});
-  CHECK(n.out == "COUNT(*)\n1500\n");
+  CHECK(n.out == "COUNT(*)\n1000\n");
   check_png(out / "profile-period.png");
 }
 

@@ -152,7 +152,7 @@ TEST_CASE("a campaign killed with SIGKILL resumes inside its runs and matches an
   CHECK(count(db_a, "SELECT COUNT(*) FROM runs WHERE status = 'done'") == 3);
   // each done run's series went into the database with its metrics, downsampled
   CHECK(count(db_a, "SELECT COUNT(DISTINCT run_id) FROM series_samples") == 3);
-  CHECK(count(db_a, "SELECT MAX(n) FROM (SELECT COUNT(*) AS n FROM series_samples GROUP BY run_id)") <= 2000);
+  CHECK(count(db_a, "SELECT MAX(n) FROM (SELECT COUNT(*) AS n FROM series_samples GROUP BY run_id)") <= 1000);
   // the bed was built once, by its own job, and every run read it from the cache
   CHECK(count(db_a, "SELECT COUNT(*) FROM beds") == 1);
   int builds = 0, cache_reads = 0;
