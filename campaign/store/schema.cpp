@@ -113,10 +113,22 @@ FROM study_runs m JOIN runs r ON r.id = m.run_id LEFT JOIN metrics x ON x.run_id
 GROUP BY m.study, m.preset, r.id;
 )sql";
 
+// Downsampled time series of done runs (store/series_samples.hpp), so figures of
+// series come from the database alone: the HDF5 files stay in the work folder.
+constexpr std::string_view kSeriesSamples = R"sql(
+CREATE TABLE series_samples(
+  run_id TEXT NOT NULL REFERENCES runs(id),
+  row INTEGER NOT NULL,             -- 0, 1, ... in time order
+  source_rows INTEGER NOT NULL,     -- how many rows of the run's series this one is the mean of
+  time REAL, x REAL, z REAL, drawbar_pull REAL, torque REAL, sinkage REAL, slip REAL,
+  PRIMARY KEY(run_id, row)) WITHOUT ROWID;  -- rows stored once, in key order
+)sql";
+
 constexpr std::array kMigrations{
     Migration{1, kTables},
     Migration{2, kViews},
     Migration{3, kCpuSeconds},
+    Migration{4, kSeriesSamples},
 };
 
 }  // namespace
