@@ -9,6 +9,7 @@ add_library(campaign_core STATIC
   cli/run_one_command.cpp
   cli/status_command.cpp
   cli/worker_command.cpp
+  plot/accuracy_cost.cpp
   plot/data.cpp
   plot/maps.cpp
   plot/registry.cpp

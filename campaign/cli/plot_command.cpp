@@ -25,7 +25,6 @@ struct PlotOptions {
 
 void list_figures(std::ostream& out) {
   for (const plot::Figure& f : plot::figures()) fmt::print(out, "{:<28} {}\n", f.name, f.description);
-  fmt::print(out, "{:<28} {}\n", "accuracy-cost", "(not yet: needs the accuracy_cost study)");
 }
 
 int plot_figures(PlotOptions o, const CliStreams& io) {

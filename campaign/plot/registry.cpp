@@ -35,6 +35,9 @@ constexpr std::array kFigures{
            "flat-soil means where PAPER.md has them", &applies_to_flat_sweep, &slip_curve},
     Figure{"digging", "Fig. 7: driving torque and sinkage against time of the digging runs", &applies_to_digging,
            &digging_series},
+    Figure{"accuracy-cost",
+           "fidelity ladder: each level's difference from the finest run of its scene against its CPU cost",
+           &applies_to_ladder, &accuracy_cost},
 };
 
 }  // namespace

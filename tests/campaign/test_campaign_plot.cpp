@@ -252,3 +252,70 @@ TEST_CASE("campaign plot: --list, an unknown figure, and a gnuplot that fails na
   CHECK(absent.code == 2);
   CHECK_THAT(absent.err, Contains("could not run /nonexistent/gnuplot"));
 }
+
+TEST_CASE("export and plot accuracy-cost: cost and means per level against the finest", "[plot][export]") {
+  using Cli = test_cli::Result;
+  using test_cli::run;
+  const std::string study_file = tmp("ladder.yaml");
+  std::ofstream(study_file) << R"(study: ladder
+scene:
+  experiment: rough_drive
+  wheel: {type: mer}
+  bed: {width: 0.2 m, length: 0.5 m, depth: 0.04 m}
+  drive: {slip: 0.3, hold: 3 s, dt_fraction: 0.45}
+matrix:
+  - rows: [{bed.grain_scale: 1}, {bed.grain_scale: 2}, {bed.grain_scale: 4}]
+)";
+  const std::string db = tmp("ladder.db");
+  std::filesystem::remove(db);
+  {
+    campaign::CampaignStore store = campaign::CampaignStore::open(db);
+    const campaign::Study study = campaign::load_study(study_file);
+    REQUIRE(study.runs.size() == 3);
+    store.register_study(study);
+    const double pulls[] = {10.0, 12.0, 13.0}, errors[] = {0.5, 0.3, 0.4};
+    const int soil[] = {80000, 10000, 1250};
+    for (int k = 0; k < 3; ++k) {
+      campaign::RunOutcome o = outcome(pulls[k], 2.0 + k);
+      o.metrics["drawbar_pull"]["std_error"] = errors[k];
+      o.simulated_time = 1.0;
+      o.soil_particles = soil[k];
+      o.cpu_seconds = 3600.0 / (k + 1);  // 1, 0.5, 0.333 core-hours
+      store.record_outcome(study.runs[static_cast<size_t>(k)].id, o, 1);
+    }
+  }
+  const Cli csv = run({"export", study_file, "--table", "accuracy-cost", "--format", "csv", "--db", db});
+  REQUIRE(csv.code == 0);
+  INFO(csv.out);
+  // cheapest first; the differences from the finest (scale 1): 13 - 10 and 12 - 10
+  const auto coarse = csv.out.find("\"flat, slip 0.30\",4,"),
+             middle = csv.out.find("\"flat, slip 0.30\",2,"), finest = csv.out.find("\"flat, slip 0.30\",1,");
+  REQUIRE(coarse != std::string::npos);
+  REQUIRE(middle != std::string::npos);
+  REQUIRE(finest != std::string::npos);
+  CHECK(coarse < middle);
+  CHECK(middle < finest);
+  // soil, wheel, steps (1 s at 0.45 T_R of 8 mm grains), wall, cpu (3600/3 s), means, Δ pull 3, Δ torque 2
+  CHECK_THAT(csv.out, Contains(",1250,0,8359,1,1200,13,0.4,4,0.1,0.01,0.001,3,2,0,"));
+  CHECK_THAT(csv.out, Contains(",80000,0,33438,1,3600,10,0.5,2,0.1,0.01,0.001,0,0,0,"));
+  const Cli md = run({"export", study_file, "--table", "accuracy-cost", "--db", db});
+  REQUIRE(md.code == 0);
+  CHECK_THAT(md.out, Contains("3.00 ± 0.64"));   // hypot(0.4, 0.5)
+  CHECK_THAT(md.out, Contains("2.00 ± 0.58"));   // hypot(0.3, 0.5)
+  CHECK_THAT(md.out, Contains("0.333"));         // core-hours of the coarsest
+  CHECK_THAT(md.out, Contains("finest"));
+
+  // the figure draws the same rows: core-hours and differences, one block per scene
+  const fs::path out = tmp("ladder_plot");
+  fs::remove_all(out);
+  const Cli plot = run({"plot", study_file, "--db", db, "--out", out.string()});
+  INFO(plot.out << plot.err);
+  REQUIRE(plot.code == 0);
+  CHECK_THAT(plot.out, Contains("drew accuracy-cost"));
+  check_png(out / "accuracy-cost.png");
+  check_svg(out / "accuracy-cost.svg");
+  const std::string data = read(out / "accuracy-cost.dat");
+  CHECK_THAT(data, Contains("# flat, slip 0.30"));
+  CHECK_THAT(data, Contains("0.333333333 3 0.640312424 2 0.141421356 0 1.41421356 4 0.04\n"));
+  CHECK_THAT(data, Contains("1 0 0 0 0 0 0 1 0.04\n"));  // the finest
+}
