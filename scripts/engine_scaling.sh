@@ -17,7 +17,7 @@ for point in $points; do
   for threads in 1 2; do
     echo "engine_scaling: grain scale $scale, bed 0.3 x $length x 0.15 m, $threads thread(s), $steps steps" >&2
     text=$($bench --grain-scale "$scale" --length "$length" --threads "$threads" --steps "$steps")
-    field() { sed -n "s/^$1: //p" <<<"$text"; }
+    field() { awk -F': ' -v key="$1" '$1 == key { print $2 }' <<<"$text"; }
     rows+=("| $scale | $length | $(field 'soil spheres') | $(field 'wheel members') | $threads | $(field 'soil-sphere-steps/s') | $(field 'stages') | $(field 'peak memory') |")
   done
 done

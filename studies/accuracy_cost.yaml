@@ -20,8 +20,9 @@
 # travel (bed.length: auto; the soil beyond the wheel's reach does not change what it
 # measures), rest 0.2 s, ramp 0.2 s, a window of two profile periods after 0.3 s of
 # lead-in (rough) or the last 2 s of a 2.3 s hold (flat), slip held within 0.02.
-# The finest level is the paper's scene but for the bed's length and the window's
-# duration.
+# The finest level is the paper's scene (grains, wheel, bed width and depth, dt 2.99e-5 s
+# against its 3e-5 s) but for the bed's length, the 0.2 s rest and ramp (0.5 s each in
+# the paper) and the window's duration.
 study: accuracy_cost
 description: >-
   Fidelity ladder (grain scale 4 to 1 with member scale and dt, bed depth 0.08 and 0.15 m)

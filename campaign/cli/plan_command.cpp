@@ -50,7 +50,7 @@ CostModel measured_cost_model(const std::string& db_path) {
   if (!std::filesystem::exists(db_path)) return m;
   SqliteDb db = SqliteDb::open(db_path, OpenMode::ReadOnly);
   Statement q = db.prepare(
-      "SELECT r.soil_particles, COALESCE(r.cpu_seconds, r.wall_seconds * r.threads) / (r.simulated_time / p.value) "
+      "SELECT r.soil_particles, COALESCE(NULLIF(r.cpu_seconds, 0), r.wall_seconds * r.threads) / (r.simulated_time / p.value) "
       "FROM runs r JOIN run_params p ON p.run_id = r.id AND p.name = 'drive.dt' "
       "WHERE r.status = 'done' AND r.wall_seconds > 0 AND r.soil_particles > 0 AND r.resumed_from_step = 0");
   std::vector<double> x, y;  // log N, log core-seconds per step

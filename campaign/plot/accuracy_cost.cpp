@@ -36,7 +36,7 @@ Drawing accuracy_cost(PlotContext& ctx) {
         scenes.emplace(scene, static_cast<int>(scenes.size()));
         out << "# " << scene << "\n";
       }
-      const double hours = (std::isfinite(r.cpu_seconds) ? r.cpu_seconds : r.wall_seconds) / 3600;
+      const double hours = r.cpu_seconds / 3600;
       out << dat(hours) << ' ' << dat(r.drawbar_pull_diff.mean) << ' ' << dat(r.drawbar_pull_diff.std_error) << ' '
           << dat(r.torque_diff.mean) << ' ' << dat(r.torque_diff.std_error) << ' ' << dat(1e3 * r.sinkage_diff.mean)
           << ' ' << dat(1e3 * r.sinkage_diff.std_error) << ' ' << dat(r.grain_scale) << ' ' << dat(r.depth) << '\n';

@@ -39,7 +39,9 @@ std::vector<AccuracyCostRow> accuracy_cost_rows(SqliteDb& db, const std::string&
       "(SELECT value FROM run_params p WHERE p.run_id = r.run_id AND p.name = 'wheel.member_scale'), "
       "(SELECT value FROM run_params p WHERE p.run_id = r.run_id AND p.name = 'bed.depth'), "
       "(SELECT value FROM run_params p WHERE p.run_id = r.run_id AND p.name = 'drive.dt'), "
-      "r.soil_particles, r.wheel_members, r.simulated_time, r.wall_seconds, r.cpu_seconds, "
+      "r.soil_particles, r.wheel_members, r.simulated_time, r.wall_seconds, "
+      // a run recorded before CPU time was: its wall seconds times its threads
+      "COALESCE(NULLIF(r.cpu_seconds, 0), r.wall_seconds * (SELECT threads FROM runs WHERE id = r.run_id)), "
       "r.drawbar_pull, r.drawbar_pull_se, r.torque, r.torque_se, r.sinkage, r.sinkage_se "
       "FROM run_results r WHERE r.study = ? AND r.preset = ? AND r.status = 'done'");
   q.bind(1, study).bind(2, preset);
@@ -67,7 +69,8 @@ std::vector<AccuracyCostRow> accuracy_cost_rows(SqliteDb& db, const std::string&
   for (auto& [scene, runs] : by_scene) {
     // cheapest first; the finest (most soil particles, then smallest step) is the reference
     std::sort(runs.begin(), runs.end(), [](const AccuracyCostRow& a, const AccuracyCostRow& b) {
-      return a.soil_particles != b.soil_particles ? a.soil_particles < b.soil_particles : a.dt > b.dt;
+      if (a.soil_particles != b.soil_particles) return a.soil_particles < b.soil_particles;
+      return a.dt != b.dt ? a.dt > b.dt : a.run_id < b.run_id;  // ties: one order on every machine
     });
     const AccuracyCostRow reference = runs.back();
     for (AccuracyCostRow& r : runs) {

@@ -22,7 +22,9 @@ struct AccuracyCostRow {
   double member_scale = 0.0, depth = 0.0, dt = 0.0;
   long soil_particles = 0, wheel_members = 0;
   long steps = 0;
-  double wall_seconds = 0.0, cpu_seconds = 0.0;  // cpu NaN for runs recorded before CPU time was (schema 3)
+  // cpu: the workers' CPU seconds; for a run recorded before they were (schema 3), its
+  // wall seconds times its threads
+  double wall_seconds = 0.0, cpu_seconds = 0.0;
   MeanWithError drawbar_pull, torque, sinkage;
   // this run minus the scene's finest run (most soil particles), and the standard
   // error of that difference (independent runs); zero for the finest itself

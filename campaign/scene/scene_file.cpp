@@ -105,7 +105,9 @@ void read_bed(const YamlNode& bed, SceneFile& s) {
   if (s.bed.profile.flat()) s.bed.profile.wavenumber = s.bed.profile.phase = 0.0;  // one flat bed, one id
   // grain_scale s: the paper's 4-8 mm grains times s, in blocks of 0.025 m x s (the
   // material is unchanged: the same G, density and dimensionless contact parameters,
-  // so the Rayleigh time, and a dt_fraction's step, grow with s)
+  // so the Rayleigh time, and a dt_fraction's step, grow with s; cohesion kc is a stress
+  // and cn, ct are per-time constants, so at larger s cohesion is weaker next to a
+  // grain's weight: one of the things a coarse level gets wrong)
   at_most_one(bed, "min_diameter", "grain_scale");
   at_most_one(bed, "max_diameter", "grain_scale");
   const double grain_scale = quantity_or(bed, "grain_scale", D::kNone, 1.0);
@@ -114,12 +116,17 @@ void read_bed(const YamlNode& bed, SceneFile& s) {
   s.block.max_diameter = quantity_or(bed, "max_diameter", D::kLength, typed(8e-3 * grain_scale));
   if (!(s.block.min_diameter > 0 && s.block.max_diameter >= s.block.min_diameter))
     bed.fail("needs 0 < min_diameter <= max_diameter");
-  // shear_modulus_scale g: the soil's G (Table 2, 24 MPa) times g, a common DEM
-  // economy (softer grains allow a longer step: T_R goes as 1/sqrt(G)) whose effect on
-  // the measured means the ladder can show; the bed and its key change with it
-  const double modulus_scale = quantity_or(bed, "shear_modulus_scale", D::kNone, 1.0);
-  positive(bed, "shear_modulus_scale", modulus_scale);
-  s.block.material.shear_modulus = typed(terra::paper_soil().shear_modulus * modulus_scale);
+  // shear_modulus_scale g: the soil's G (Table 2, 24 MPa) times g, and with it the Hertz
+  // coefficients kn, kt of every law, which are linear in G (Table 2), a common DEM economy:
+  // softer grains allow a longer step (T_R goes as 1/sqrt(G)) and overlap more. The laws
+  // are scaled in load_scene, once the drive's are known; the bed key changes with them.
+  s.shear_modulus_scale = quantity_or(bed, "shear_modulus_scale", D::kNone, 1.0);
+  positive(bed, "shear_modulus_scale", s.shear_modulus_scale);
+  s.block.material.shear_modulus = terra::paper_soil().shear_modulus * s.shear_modulus_scale;
+  for (dem::ContactLaw* law : {&s.block.law, &s.drive.soil_soil, &s.drive.wheel_soil}) {
+    law->kn *= s.shear_modulus_scale;
+    law->kt *= s.shear_modulus_scale;
+  }
   s.block.seed = static_cast<std::uint64_t>(bed.optional<std::int64_t>("seed", 1));
   s.block.side = quantity_or(bed, "block_side", D::kLength, typed(0.025 * grain_scale));
   positive(bed, "block_side", s.block.side);
@@ -270,13 +277,13 @@ std::vector<std::pair<std::string, std::string>> physics_fields(const SceneFile&
   };
   // keys added after the first studies ran enter only when set away from their default,
   // so the ids of every run before them stay valid
-  const double modulus_scale = s.block.material.shear_modulus / terra::paper_soil().shear_modulus;
-  if (s.block.material.shear_modulus != terra::paper_soil().shear_modulus)
-    fields.emplace_back("bed.shear_modulus_scale", exact(typed(modulus_scale)));
+  if (s.shear_modulus_scale != 1.0) fields.emplace_back("bed.shear_modulus_scale", exact(s.shear_modulus_scale));
   if (d.target_pull_error > 0 || d.target_torque_error > 0) {
     fields.emplace_back("drive.target_pull_error", exact(d.target_pull_error));
     fields.emplace_back("drive.target_torque_error", exact(d.target_torque_error));
-    fields.emplace_back("drive.early_stop_check", exact(d.early_stop_check));
+    // whole periods decide on a rough profile: the flat-bed spacing is not used there
+    if (s.bed.profile.flat() || d.experiment != terra::Experiment::kRoughDrive)
+      fields.emplace_back("drive.early_stop_check", exact(d.early_stop_check));
   }
   return fields;
 }
@@ -330,20 +337,22 @@ std::string spec_json(const SceneFile& s) {
 std::string resolved_scene_yaml(const SceneFile& s) {
   std::ostringstream os;
   os << "# resolved: every value as the run used it (run id " << run_id(s) << ")\n";
-  std::string section;
+  // one map per section, in the order sections first appear (fields added later to
+  // physics_fields come after the others but belong to their section)
+  std::vector<std::pair<std::string, std::string>> sections;  // name, its lines
   for (const auto& [key, value] : physics_fields(s)) {
     const auto dot = key.find('.');
     if (dot == std::string::npos) {
       os << key << ": " << value << "\n";
       continue;
     }
-    if (key.substr(0, dot) != section) {
-      section = key.substr(0, dot);
-      os << section << ":\n";
-    }
+    const std::string section = key.substr(0, dot);
     if (section == "drive" && s.drive.experiment == terra::Experiment::kDigging && key == "drive.slip") continue;
-    os << "  " << key.substr(dot + 1) << ": " << value << "\n";
+    auto it = std::find_if(sections.begin(), sections.end(), [&](const auto& x) { return x.first == section; });
+    if (it == sections.end()) it = sections.insert(sections.end(), {section, ""});
+    it->second += "  " + key.substr(dot + 1) + ": " + value + "\n";
   }
+  for (const auto& [section, lines] : sections) os << section << ":\n" << lines;
   os << "outputs:\n  series: " << (s.write_series ? "true" : "false") << "\n  snapshot_interval: "
      << exact(s.snapshot_interval) << "\n";
   return os.str();

@@ -29,7 +29,8 @@
 //  - bed.grain_scale: s (instead of min/max_diameter): the paper's 4-8 mm grains
 //    times s, and a block side of 0.025 m x s unless given; the material stays the
 //    paper's (Table 2), so only the size changes.
-//  - bed.shear_modulus_scale: g: the soil's shear modulus times g (Table 2: 24 MPa).
+//  - bed.shear_modulus_scale: g: the soil's shear modulus (Table 2: 24 MPa) and the
+//    laws' Hertz coefficients kn, kt times g.
 //  - drive.dt_fraction: f (instead of dt): dt = f x the Rayleigh time of the smallest
 //    grain; the paper's 3e-5 s on 4 mm grains is f = 0.45.
 //  - the wanted spin follows from slip and speed (eq. 8) inside the experiment.
@@ -59,6 +60,7 @@ struct SceneFile {
   terra::BedParams bed;
   bool write_series = true;
   double snapshot_interval = 0.0;  // s; 0: no snapshots
+  double shear_modulus_scale = 1.0;  // bed.shear_modulus_scale, as written (the laws are scaled by it)
 };
 
 // Throws YamlError (file:line:column: message) for anything it cannot accept.

@@ -89,10 +89,11 @@ int main(int argc, char** argv) {
   const double particles = r.soil_particles + r.wheel_members;
   fmt::print("soil spheres: {}\nwheel members: {}\nthreads: {}\nsteps: {}\nwall seconds: {:.2f}\n", r.soil_particles,
              r.wheel_members, threads, steps, r.wall_seconds);
-  fmt::print("stages: forces {} | neighbours {} | integrate {} | members {} | bodies {} | guards {}\n",
+  fmt::print("stages: forces {}, neighbours {}, integrate {}, members {}, bodies {}, guards {}\n",
              share(t.forces), share(t.neighbors), share(t.integrate), share(t.members), share(t.bodies),
              share(t.guards));
-  fmt::print("peak memory: {:.0f} MB ({:.0f} MB with the bed built), {:.0f} B per particle\n",
+  // the peak is the run's when it exceeds the bed building's (it does from ~50,000 spheres)
+  fmt::print("peak memory: {:.0f} MB ({:.0f} MB after building the bed), {:.0f} B per particle\n",
              peak_resident_megabytes(), after_bed, peak_resident_megabytes() * 1048576.0 / particles);
   fmt::print("soil-sphere-steps/s: {:.4g}\n", r.soil_particles * static_cast<double>(steps) / r.wall_seconds);
   return 0;

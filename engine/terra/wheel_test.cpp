@@ -358,6 +358,10 @@ WheelTestResult run_wheel_test(const SoilBed& bed, const WheelSpec& wheel, const
                                   [&](const SeriesColumn& col) { return col.name == name; }) - columns().begin();
     for (double t : p.report_times) {
       double best = NAN, gap = INFINITY;
+      if (t > result.simulated_time + p.sample_interval) {  // after an early stop: not reached
+        result.at_times[name].push_back(NAN);
+        continue;
+      }
       for (size_t k = 0; k < time.size(); ++k)
         if (std::abs(time[k] - t) < gap) {
           gap = std::abs(time[k] - t);

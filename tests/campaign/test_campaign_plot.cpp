@@ -295,7 +295,7 @@ matrix:
   REQUIRE(finest != std::string::npos);
   CHECK(coarse < middle);
   CHECK(middle < finest);
-  // soil, wheel, steps (1 s at 0.45 T_R of 8 mm grains), wall, cpu (3600/3 s), means, Δ pull 3, Δ torque 2
+  // soil, wheel, steps (1 s at 0.45 T_R of 16 mm grains), wall, cpu (3600/3 s), means, Δ pull 3, Δ torque 2
   CHECK_THAT(csv.out, Contains(",1250,0,8359,1,1200,13,0.4,4,0.1,0.01,0.001,3,2,0,"));
   CHECK_THAT(csv.out, Contains(",80000,0,33438,1,3600,10,0.5,2,0.1,0.01,0.001,0,0,0,"));
   const Cli md = run({"export", study_file, "--table", "accuracy-cost", "--db", db});

@@ -77,6 +77,18 @@ TEST_CASE("run ids hash the physics fields and survive a resolved round trip", "
     const std::string path = write_file("resolved.yaml", campaign::resolved_scene_yaml(r.scene));
     CHECK(campaign::run_id(campaign::load_scene_file(path)) == r.id);
   }
+  SECTION("ids of the committed results stay what they were (results/campaign.db)") {
+    // keys added since (fidelity knobs, early stop, sleeping) enter an id only when set;
+    // a new engine version changes every id on purpose (it is in the bed key)
+    const auto id_of = [](const std::string& study, const std::string& label) {
+      for (const auto& r : load_study(studies(study), std::string("default")).runs)
+        if (r.label == label) return r.id;
+      return std::string("no run '") + label + "'";
+    };
+    CHECK(id_of("rough_terrain.yaml", "drive.slip=0.30") == "b23af259e1c4902d");
+    CHECK(id_of("smooth_slip_sweep.yaml", "drive.slip=0.275") == "256aedb9318647a7");
+    CHECK(load_study(studies("wheel_digging.yaml"), std::string("default")).runs.at(0).id == "cd0b927d9fee745b");
+  }
   SECTION("outputs do not change an id, an amplitude does") {
     const std::string a = write_file("a.yaml", std::string(kBase) + "  # outputs only\n");
     const std::string b = write_file("b.yaml", std::string(kBase) + "matrix: {set: {outputs.series: false}}\n");
@@ -167,10 +179,28 @@ TEST_CASE("fidelity knobs: grain_scale sizes the grains, dt_fraction the step", 
           .runs[0].scene;
   CHECK(paper.drive.dt == Approx(3e-5).epsilon(0.004));
 
+  // shear_modulus_scale: G and the laws' Hertz coefficients with it, and dt through T_R ~ 1/sqrt(G)
+  const std::string soft_file = write_file("soft.yaml", std::string(kBase) + R"(matrix:
+  - rows: [{bed.shear_modulus_scale: 0.3333333333333, drive.dt_fraction: 0.45, drive.target_pull_error: 0.5 N}]
+)");
+  const campaign::SceneFile soft = load_study(soft_file).runs.at(0).scene;
+  CHECK(soft.block.material.shear_modulus == Approx(8e6).epsilon(1e-12));
+  CHECK(soft.block.law.kn == Approx(45.71e6 * 0.3333333333333).epsilon(1e-15));
+  CHECK(soft.drive.soil_soil.kt == Approx(56.47e6 * 0.3333333333333).epsilon(1e-15));
+  CHECK(soft.drive.wheel_soil.kn == soft.block.law.kn);
+  CHECK(soft.drive.dt == Approx(paper.drive.dt * std::sqrt(3.0)).epsilon(1e-11));
+  CHECK(soft.drive.target_pull_error == 0.5);
+  // what the worker reads back is the same scene, to the last bit of every law
+  const campaign::SceneFile again =
+      campaign::load_scene_file(write_file("soft_resolved.yaml", campaign::resolved_scene_yaml(soft)));
+  CHECK(campaign::run_key_text(again) == campaign::run_key_text(soft));
+
   for (const auto& [text, message] : std::vector<std::pair<std::string, std::string>>{
            {"matrix: {rows: [{bed.grain_scale: 2, bed.min_diameter: 8 mm}]}\n", "min_diameter or grain_scale, not both"},
            {"matrix: {rows: [{drive.dt_fraction: 0.45, drive.dt: 3e-5}]}\n", "dt or dt_fraction, not both"},
-           {"matrix: {rows: [{drive.dt_fraction: 0.8}]}\n", "must be in (0, 0.5]"}}) {
+           {"matrix: {rows: [{drive.dt_fraction: 0.8}]}\n", "must be in (0, 0.5]"},
+           {"matrix: {rows: [{drive.target_pull_error: 0.5 N m}]}\n", "a force in N"},
+           {"matrix: {rows: [{drive.target_torque_error: -1 N m}]}\n", "must not be negative"}}) {
     INFO(text);
     CHECK_THROWS_WITH(load_study(write_file("knobs.yaml", std::string(kBase) + text)),
                       Contains("knobs.yaml:7:") && Contains(message));
