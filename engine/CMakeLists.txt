@@ -7,6 +7,7 @@ add_library(dem STATIC
   dem/forces.cpp
   dem/integrate.cpp
   dem/guards.cpp
+  dem/sleeping.cpp
   dem/world.cpp
 )
 target_include_directories(dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -11,12 +11,13 @@
 // positions decide how the next steps sum forces and when they rebuild (positions
 // wrap into a periodic box only at a rebuild, so the rebuild timing shows in the
 // last bits of a periodic run). Retired spheres are listed, since retiring one
-// changes the scene (it becomes frozen and massless).
+// changes the scene (it becomes frozen and massless), and so are sleeping ones.
 // Bit-identity needs the same thread count on both sides, as any rerun does.
 #include <cstdint>
 #include <vector>
 
 #include "dem/contact_summary.hpp"
+#include "dem/sleep_tally.hpp"
 #include "dem/state.hpp"
 #include "dem/types.hpp"
 
@@ -50,6 +51,11 @@ struct Checkpoint {
   std::int64_t list_builds = 0;
 
   std::vector<int> retired;  // spheres frozen after leaving the domain, in retirement order
+
+  // sleeping soil (Numerics::sleeping): empty and zero when it is off
+  std::vector<int> asleep;         // sleeping spheres, ascending
+  std::vector<double> still_time;  // per sphere: how long it has been still, s
+  SleepTally sleep;
 
   ContactSummary contacts;  // of the last force evaluation (World::last_contacts())
 };

@@ -52,10 +52,26 @@ std::string Effects::describe() const {
   if (frozen) s += " frozen";
   if (walls) s += " walls";
   if (gravity) s += " gravity";
+  if (sleeping) s += " sleeping";  // last, and only when on: earlier runs' records stay as they were
   return s;
 }
 
 namespace {
+
+// The defaults of Numerics::sleeping (their reasons are in scene_desc.hpp).
+void resolve_sleeping(Scene& sc) {
+  Sleeping& s = sc.numerics.sleeping;
+  sc.effects.sleeping = s.enabled;
+  if (!s.enabled) return;
+  const double d = 2.0 * sc.max_free_radius, g = sc.gravity.norm();
+  if ((s.still_speed <= 0 || s.still_time <= 0) && !(g > 0 && d > 0))
+    throw SceneError("sleeping without gravity or free spheres needs still_speed and still_time");
+  if (s.still_speed <= 0) s.still_speed = 0.01 * std::sqrt(g * d);
+  if (s.still_time <= 0) s.still_time = 2.0 * std::sqrt(2.0 * d / g);
+  if (s.wake_distance <= 0) s.wake_distance = 2.0 * d;
+  if (s.wake_speed <= 0) s.wake_speed = 2.0 * s.still_speed;
+  if (s.check_interval <= 0) s.check_interval = 0.25 * sc.max_free_radius / 1.0;
+}
 
 std::string fmt_vec(const Vec3& v) {
   std::ostringstream os;
@@ -338,6 +354,7 @@ CompiledScene compile(const SceneDesc& d) {
   // spheres: 0.4 mm skin rebuilt every ~30 steps (19 % of the step), 2 mm every ~400 (2 %)
   if (sc.numerics.skin <= 0) sc.numerics.skin = sc.max_free_radius > 0 ? 0.5 * sc.max_free_radius : 1e-3;
   if (sc.numerics.check_every < 1) sc.numerics.check_every = 1;
+  resolve_sleeping(sc);
   return out;
 }
 

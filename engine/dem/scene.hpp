@@ -27,6 +27,7 @@ struct Effects {
   bool frozen = false;
   bool walls = false;
   bool gravity = false;
+  bool sleeping = false;  // Numerics::sleeping.enabled
 
   bool any_periodic() const { return periodic[0] || periodic[1] || periodic[2]; }
   // e.g. "hertz tangential_history cohesion rolling periodic_xy bodies frozen gravity"

@@ -71,6 +71,33 @@ struct EffectOverrides {
   bool allow_rolling = true;
 };
 
+// Sleeping soil (DESIGN.md, issue #6): a free sphere that has been still for a while,
+// far from every moving body, is held where it is: not integrated, and its pairs with
+// other held (sleeping or frozen) spheres are not listed, so it costs almost nothing.
+// Towards awake spheres it acts as a frozen sphere of its own mass (it pushes back, its
+// velocity is zero). It wakes when a moving body's bounding sphere comes within
+// wake_distance, or when an awake sphere faster than wake_speed is within the skin of it.
+// The tangential history of a pair of two held spheres is dropped at the rebuild that
+// unlists it and restarts at zero when one wakes: part of what sleeping costs in accuracy.
+// A value of 0 takes the default, from the largest free diameter d and gravity g:
+struct Sleeping {
+  bool enabled = false;  // off: the step loop is exactly the one without this struct
+  // 0.01 sqrt(g d) (4 mm/s for d = 16 mm): a grain this slow has a kinetic energy of
+  // 5e-5 m g d, the scale below which a bed counts as settled (terra/settle.hpp)
+  double still_speed = 0.0;  // m/s; |v| and |w| R both below it count as still
+  // 2 sqrt(2 d / g) (0.11 s for 16 mm): twice the time gravity takes to move an
+  // unsupported grain a diameter, so a still grain is a supported one
+  double still_time = 0.0;  // s
+  // 2 d from a moving body's bounding sphere: the grains a wheel pushes into the bed
+  // within a few checks, and the layer it rests on, are always awake
+  double wake_distance = 0.0;  // m
+  // 2 still_speed: above the sleeping threshold, so grains just settling wake no one
+  double wake_speed = 0.0;  // m/s
+  // 0.25 R / (1 m/s) (2 ms for 16 mm): a grain thrown at 1 m/s moves a quarter of a
+  // radius between decisions, so a sleeper it hits wakes before the hit is over
+  double check_interval = 0.0;  // s between sleep/wake decisions (rounded to whole steps)
+};
+
 struct Numerics {
   double dt = 3e-5;                     // s
   double skin = 0.0;                    // Verlet skin, m; 0 = half the largest free radius
@@ -82,6 +109,7 @@ struct Numerics {
   // spheres may still land on it; with frozen or retired ones it exerts nothing).
   // Wheel scenes set it, since a grain thrown over the bed's edge falls out for good.
   bool retire_escaped = false;
+  Sleeping sleeping;
 };
 
 struct SceneDesc {

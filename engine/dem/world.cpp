@@ -2,6 +2,8 @@
 
 #include <omp.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <string>
 
@@ -19,6 +21,10 @@ World::World(CompiledScene compiled, int threads)
 }
 
 void World::setup() {
+  const Sleeping& sleeping = scene_.numerics.sleeping;
+  if (sleeping.enabled)
+    sleep_every_ = std::max<std::int64_t>(1, std::llround(sleeping.check_interval / scene_.numerics.dt));
+  if (sleeping.enabled) sleep_.still_time.assign(scene_.sphere_count, 0.0);
   // forces before the first step, without advancing the history (LIGGGHTS setup)
   neighbors_.init(scene_);
   neighbors_.build(scene_, state_, threads_);
@@ -64,8 +70,11 @@ StepStatus World::step() {
     sync_members(scene_, state_, static_cast<int>(b), neighbors_.active_members[b]);
   lap(times_.members);
 
-  // 3. neighbour lists, when something may have crossed half the skin
-  if (neighbors_.needs_rebuild(scene_, state_, drift.max_shift_sq))
+  // 3. sleep/wake decisions every few steps (sleeping soil), then the neighbour lists,
+  // when something may have crossed half the skin or a sphere woke or fell asleep
+  const bool slept_or_woke = sleep_every_ > 0 && state_.step % sleep_every_ == 0 &&
+                             update_sleep(scene_, state_, neighbors_, sleep_, static_cast<double>(sleep_every_) * dt);
+  if (slept_or_woke || neighbors_.needs_rebuild(scene_, state_, drift.max_shift_sq))
     neighbors_.build(scene_, state_, threads_);
   lap(times_.neighbors);
 
@@ -126,7 +135,7 @@ int World::retire_escaped_spheres() {
 
 void World::retire(int i) {
   retired_.push_back({i, scene_.mass[i], scene_.inv_mass[i], scene_.inv_inertia[i], scene_.contact_inv_mass[i]});
-  scene_.frozen[i] = 1;
+  scene_.frozen[i] = kFrozen;
   scene_.mass[i] = scene_.inv_mass[i] = scene_.inv_inertia[i] = scene_.contact_inv_mass[i] = 0.0;
   state_.velocity[i].setZero();
   state_.spin[i].setZero();
@@ -139,6 +148,10 @@ Checkpoint World::save_checkpoint() const {
   neighbors_.save(c);
   c.wall_shear = work_.wall_shear;
   for (const Retired& r : retired_) c.retired.push_back(r.sphere);
+  for (int i = 0; i < scene_.sphere_count; ++i)
+    if (scene_.frozen[i] == kAsleep) c.asleep.push_back(i);
+  c.still_time = sleep_.still_time;
+  c.sleep = sleep_.tally;
   c.contacts = contacts_;
   return c;
 }
@@ -162,8 +175,13 @@ void World::load_checkpoint(const Checkpoint& c) {
     throw SceneError("checkpoint does not fit the scene: " + count(c.wall_shear.size()) +
                      " wall histories and " + count(c.contacts.body_contacts.size()) + " body contact counts for " +
                      count(wall_shear) + " and " + count(scene_.bodies.size()));
-  // the retired set: revive this World's (latest first), then retire the checkpoint's
+  if (!c.still_time.empty() && c.still_time.size() != n)
+    throw SceneError("checkpoint has " + count(c.still_time.size()) + " still times for " + count(n) + " spheres");
+  // the retired set: revive this World's (latest first) and wake its sleepers, then
+  // retire the checkpoint's and put its sleepers to sleep
   std::vector<unsigned char> revived_frozen(scene_.frozen);
+  for (unsigned char& f : revived_frozen)
+    if (f == kAsleep) f = 0;
   for (auto r = retired_.rbegin(); r != retired_.rend(); ++r) revived_frozen[r->sphere] = 0;
   for (size_t k = 0; k < c.retired.size(); ++k) {
     const int i = c.retired[k];
@@ -171,6 +189,12 @@ void World::load_checkpoint(const Checkpoint& c) {
       throw SceneError("checkpoint retires sphere " + std::to_string(i) +
                        ", which is not a free sphere of the scene (or is retired twice)");
     revived_frozen[i] = 1;
+  }
+  for (size_t k = 0; k < c.asleep.size(); ++k) {
+    const int i = c.asleep[k];
+    if (i < 0 || static_cast<size_t>(i) >= n || revived_frozen[i] || (k > 0 && i <= c.asleep[k - 1]))
+      throw SceneError("checkpoint puts sphere " + std::to_string(i) +
+                       " to sleep, which is not a free sphere of the scene (or is out of order)");
   }
   neighbors_.restore(scene_, c);  // validates the lists before anything changes
   for (auto r = retired_.rbegin(); r != retired_.rend(); ++r) {
@@ -181,10 +205,19 @@ void World::load_checkpoint(const Checkpoint& c) {
     scene_.contact_inv_mass[r->sphere] = r->contact_inv_mass;
   }
   retired_.clear();
+  for (unsigned char& f : scene_.frozen)
+    if (f == kAsleep) f = 0;
   for (const int i : c.retired) retire(i);
+  for (const int i : c.asleep) scene_.frozen[i] = kAsleep;
+  sleep_.still_time = c.still_time;
+  sleep_.tally = c.sleep;
   state_ = st;  // after retire(), which zeroes velocities the checkpoint already has
   work_.wall_shear = c.wall_shear;
   contacts_ = c.contacts;
+}
+
+int World::asleep_count() const {
+  return static_cast<int>(std::count(scene_.frozen.begin(), scene_.frozen.begin() + scene_.sphere_count, kAsleep));
 }
 
 void World::sync_all_members() {
@@ -228,6 +261,10 @@ std::uint64_t World::state_hash() const {
   f.vecs(neighbors_.sphere_pairs.shear);
   f.vecs(neighbors_.member_pairs.shear);
   f.vecs(work_.wall_shear);
+  if (sleep_every_ > 0) {  // only then, so that hashes without sleeping stay as they were
+    f.bytes(scene_.frozen.data(), scene_.frozen.size());
+    f.bytes(sleep_.still_time.data(), sleep_.still_time.size() * sizeof(double));
+  }
   f.bytes(&state_.step, sizeof(state_.step));
   return f.h;
 }

@@ -12,6 +12,7 @@
 #include "dem/guards.hpp"
 #include "dem/neighbors.hpp"
 #include "dem/scene.hpp"
+#include "dem/sleeping.hpp"
 
 namespace dem {
 
@@ -41,6 +42,9 @@ class World {
   int threads() const { return threads_; }
   int retired_count() const { return static_cast<int>(retired_.size()); }  // spheres retired after leaving the domain
   const StageTimes& stage_times() const { return times_; }
+  // Sleeping soil (Numerics::sleeping): spheres asleep now, and the run's tally so far.
+  int asleep_count() const;
+  const SleepTally& sleep_tally() const { return sleep_.tally; }
 
   // Also re-applies the body forces now, so the first half kick already sees it.
   void set_controller(Controller controller);
@@ -55,7 +59,7 @@ class World {
   // Everything stepping changes (dem/checkpoint.hpp). A World of the same scene
   // description and thread count that loads it steps on bit for bit as this one
   // would. Loading replaces the state, the lists and the retired set (spheres this
-  // World retired and the checkpoint did not come back to life); it neither calls
+  // World retired and the checkpoint did not come back to life) and the sleepers; it neither calls
   // the controller nor recomputes forces. Throws SceneError when the checkpoint is
   // of another scene (particle, sphere, body or wall counts, lists out of range).
   Checkpoint save_checkpoint() const;
@@ -80,6 +84,8 @@ class World {
     double mass, inv_mass, inv_inertia, contact_inv_mass;
   };
   std::vector<Retired> retired_;
+  SleepBook sleep_;
+  std::int64_t sleep_every_ = 0;  // steps between sleep/wake decisions; 0: sleeping off
   StageTimes times_;
 };
 

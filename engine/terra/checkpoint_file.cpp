@@ -182,6 +182,13 @@ void write_checkpoint(const std::filesystem::path& path, const dem::Checkpoint& 
     write_pairs(f, "/lists/members", c.member_pairs);
     write_vectors(f, "/lists/reference_position", c.reference_position);
     f.write("/retired", c.retired);
+    if (!c.still_time.empty()) {  // sleeping soil: only then, so files without it stay as they were
+      f.write("/sleep/asleep", c.asleep);
+      f.write("/sleep/still_time", c.still_time);
+      f.write("/sleep/tally", std::vector<double>{static_cast<double>(c.sleep.fell_asleep),
+                                                  static_cast<double>(c.sleep.woke),
+                                                  static_cast<double>(c.sleep.checks), c.sleep.awake_fraction_sum});
+    }
     for (const auto& [name, values] : extras) f.write("/extras/" + name, values);
     f.write_attribute("/", "fingerprint", fingerprint);
     f.write_attribute("/", "format", kFormat);
@@ -252,6 +259,13 @@ LoadedCheckpoint read_checkpoint(const std::filesystem::path& path, const std::s
   c.member_pairs = in.pairs("/lists/members");
   c.reference_position = in.vectors("/lists/reference_position", std::nullopt);
   c.retired = in.values<std::int32_t>("/retired", std::nullopt);
+  if (f.has("/sleep")) {
+    c.asleep = in.values<std::int32_t>("/sleep/asleep", std::nullopt);
+    c.still_time = in.values<double>("/sleep/still_time", std::nullopt);
+    const std::vector<double> tally = in.values<double>("/sleep/tally", 4);
+    c.sleep = {static_cast<std::int64_t>(tally[0]), static_cast<std::int64_t>(tally[1]),
+               static_cast<std::int64_t>(tally[2]), tally[3]};
+  }
   st.time = in.attribute<double>("time");
   st.step = in.attribute<std::int64_t>("step");
   c.list_builds = in.attribute<std::int64_t>("list_builds");

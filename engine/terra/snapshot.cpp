@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "dem/sleeping.hpp"
 #include "io/hdf5_file.hpp"
 
 namespace terra {
@@ -35,7 +36,7 @@ std::string xml_escaped(const std::string& text) {
 
 ParticleKind kind_of(const dem::Scene& scene, int i) {
   if (scene.body[i] >= 0) return ParticleKind::wheel_member;
-  return scene.frozen[i] ? ParticleKind::frozen : ParticleKind::free_soil;
+  return scene.frozen[i] == dem::kFrozen ? ParticleKind::frozen : ParticleKind::free_soil;  // asleep: soil
 }
 
 std::vector<double> flattened(const std::vector<dem::Vec3>& vectors) {

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
+#include <ctime>
 
 #include "dem/bodies.hpp"
 #include "terra/checkpoint_file.hpp"
@@ -123,7 +124,16 @@ dem::SceneDesc wheel_scene(const SoilBed& bed, const WheelSpec& wheel, const Whe
   d.numerics.max_rayleigh_fraction = p.max_rayleigh_fraction;
   d.numerics.retire_escaped = true;  // a grain thrown off the bed falls out for good
   d.effects = p.effects;
+  d.numerics.sleeping = p.sleeping;
   return d;
+}
+
+// CPU seconds of this process, all threads (beside wall seconds: a loaded machine
+// stretches wall time, not CPU time).
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 // What the controllers want at time t: rest, a linear ramp, then hold.
@@ -251,6 +261,7 @@ WheelTestResult run_wheel_test(const SoilBed& bed, const WheelSpec& wheel, const
     return x;
   };
   const double wall_start = omp_get_wtime();
+  const double cpu_start = process_cpu_seconds();
   double last_checkpoint = wall_start;
   auto save_checkpoint = [&] {
     const double now = omp_get_wtime();
@@ -309,6 +320,8 @@ WheelTestResult run_wheel_test(const SoilBed& bed, const WheelSpec& wheel, const
   result.simulated_time = world.state().time;
   result.escaped_grains = world.retired_count();
   result.wall_seconds = omp_get_wtime() - wall_start;
+  result.cpu_seconds = process_cpu_seconds() - cpu_start;
+  result.sleep = world.sleep_tally();
   result.completed = result.status.ok() && !result.interrupted;
   if (result.interrupted) return result;  // statistics of a part of the run would mislead
   if (result.completed && out.checkpoint) std::filesystem::remove(*out.checkpoint);

@@ -72,6 +72,7 @@ struct WheelTestParams {
   double dt = 3e-5;
   double max_rayleigh_fraction = 0.5;
   dem::EffectOverrides effects;
+  dem::Sleeping sleeping;       // sleeping soil (off by default; dem/scene_desc.hpp)
   WheelTestParams();
 };
 
@@ -108,6 +109,8 @@ struct WheelTestResult {
   int escaped_grains = 0;         // thrown off the bed and retired (frozen) on the way
   // wall_seconds: this process's stepping only, not the runs before a resume
   double simulated_time = 0.0, wall_seconds = 0.0;
+  double cpu_seconds = 0.0;       // this process's CPU time over the same stepping (all threads)
+  dem::SleepTally sleep;          // sleeping soil: how much slept (checks 0 when off)
   double window_start = 0.0, window_end = 0.0;
   std::map<std::string, WindowStats> stats;  // drawbar_pull, torque, sinkage, slip, ...
   std::map<std::string, std::vector<double>> at_times;  // digging: torque, sinkage at report_times

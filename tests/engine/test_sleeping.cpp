@@ -1,0 +1,165 @@
+// Sleeping soil (dem::Sleeping): a settled bed falls asleep where it lies, a body
+// moving into it wakes what it reaches, sleeping off is the step loop as it was, and
+// a checkpoint with sleepers resumes bit for bit.
+#include <catch2/catch.hpp>
+#include <algorithm>
+#include <cmath>
+
+#include "dem/world.hpp"
+#include "scene_fixtures.hpp"
+
+using dem::Vec3;
+
+namespace {
+
+constexpr double kDt = 2e-5;
+constexpr int kSettle = 15000;  // 0.3 s: the bed settles and falls asleep (still_time 0.07 s)
+
+// 53 free grains of 2.95 mm in two layers, each in the hollows of the one below, on a
+// frozen floor of 3 mm spheres 6 mm apart; 1.6 mm above them a heavy rigid bar of three
+// 4 mm members, held still (no gravity) until a test sets it moving.
+dem::SceneDesc bed_scene(bool sleeping) {
+  dem::ContactLaw law;  // Table 2 soil, dissipative enough to settle quickly
+  law.damping = dem::DampingModel::kRestitution;
+  law.restitution = 0.3;
+  dem::SceneDesc d = fixtures::soil_scene(law, kDt);
+  d.gravity = Vec3(0, 0, -9.81);
+  d.domain = {Vec3(-0.01, -0.01, -0.01), Vec3(0.09, 0.035, 0.1)};
+  const double lift = std::sqrt(18.0) * 1e-3;  // a 6 mm sphere's rise into a square hollow
+  for (int i = 0; i < 12; ++i)
+    for (int j = 0; j < 4; ++j) d.spheres.push_back({Vec3(0.003 + 0.006 * i, 0.003 + 0.006 * j, 0.003), Vec3::Zero(), Vec3::Zero(), 0.003, 0, true});
+  for (int i = 0; i < 11; ++i)
+    for (int j = 0; j < 3; ++j)
+      d.spheres.push_back({Vec3(0.006 + 0.006 * i, 0.006 + 0.006 * j, 0.003 + lift), Vec3::Zero(), Vec3::Zero(), 0.00295, 0, false});
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 2; ++j)
+      d.spheres.push_back({Vec3(0.009 + 0.006 * i, 0.009 + 0.006 * j, 0.003 + 2 * lift), Vec3::Zero(), Vec3::Zero(), 0.00295, 0, false});
+  dem::BodyDesc bar = fixtures::clump_row(3, Vec3(0.014, 0.012, 0.020), 0.004, 0.004, 1.0, Vec3(1e-4, 1e-4, 1e-4));
+  bar.gravity = false;
+  bar.locks.translation = {true, true, false};
+  bar.locks.rotation = {true, true, true};
+  d.bodies.push_back(bar);
+  d.numerics.sleeping.enabled = sleeping;
+  return d;
+}
+
+int free_count(const dem::World& w) {
+  const dem::Scene& sc = w.scene();
+  int n = 0;
+  for (int i = 0; i < sc.sphere_count; ++i) n += sc.frozen[i] == 0 || sc.frozen[i] == dem::kAsleep;
+  return n;
+}
+
+double max_distance(const std::vector<Vec3>& a, const std::vector<Vec3>& b, int n) {
+  double worst = 0.0;
+  for (int i = 0; i < n; ++i) worst = std::max(worst, (a[i] - b[i]).norm());
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("a settled bed falls asleep where it lies and stays there", "[engine][sleeping]") {
+  dem::World asleep(bed_scene(true), 1), awake(bed_scene(false), 1);
+  REQUIRE(asleep.asleep_count() == 0);
+  REQUIRE(asleep.run(kSettle).ok());
+  REQUIRE(awake.run(kSettle).ok());
+  const int n = asleep.scene().sphere_count, free = free_count(asleep);
+  REQUIRE(free == 53);
+  CHECK(asleep.asleep_count() >= 50);
+  CHECK(asleep.sleep_tally().fell_asleep >= asleep.asleep_count());
+  CHECK(asleep.sleep_tally().mean_awake_fraction() < 0.9);
+  // where the bed without sleeping settled, to a hundredth of a grain radius
+  CHECK(max_distance(asleep.state().position, awake.state().position, n) < 3e-5);
+
+  const std::vector<Vec3> before = asleep.state().position;
+  REQUIRE(asleep.run(5000).ok());
+  int unmoved = 0;
+  for (int i = 0; i < n; ++i)
+    unmoved += asleep.scene().frozen[i] == dem::kAsleep && asleep.state().position[i] == before[i];
+  CHECK(unmoved == asleep.asleep_count());
+  CHECK(asleep.asleep_count() >= 50);
+}
+
+TEST_CASE("a body moving into a sleeping bed wakes the grains in its reach, and they move",
+          "[engine][sleeping]") {
+  dem::World world(bed_scene(true), 1);
+  REQUIRE(world.run(kSettle).ok());
+  const int asleep_before = world.asleep_count();
+  REQUIRE(asleep_before >= 50);
+  const std::vector<Vec3> before = world.state().position;
+  const int woke_before = static_cast<int>(world.sleep_tally().woke);
+
+  world.state().bodies[0].velocity = Vec3(0, 0, -0.3);  // 1 kg: the grains barely slow it
+  REQUIRE(world.run(600).ok());                           // 3.6 mm down: 2 mm into the top layer
+  const dem::Scene& sc = world.scene();
+  const Vec3 centre = world.state().bodies[0].position;
+  const double reach = sc.bodies[0].reach + sc.numerics.sleeping.wake_distance;
+  int in_reach = 0, in_reach_awake = 0, moved = 0;
+  for (int i = 0; i < sc.sphere_count; ++i) {
+    if (sc.frozen[i] == dem::kFrozen) continue;
+    if ((world.state().position[i] - centre).norm() < reach + sc.radius[i]) {
+      ++in_reach;
+      in_reach_awake += sc.frozen[i] == 0;
+    }
+    moved += (world.state().position[i] - before[i]).norm() > 1e-4;
+  }
+  CHECK(in_reach >= 4);
+  CHECK(in_reach_awake == in_reach);
+  CHECK(moved >= 2);  // woken grains pushed aside by the bar, a tenth of a millimetre or more
+  CHECK(world.sleep_tally().woke > woke_before);
+  CHECK(world.asleep_count() < asleep_before);
+}
+
+TEST_CASE("sleeping off, or on with nothing ever still, steps exactly as before", "[engine][sleeping]") {
+  dem::SceneDesc on = bed_scene(true);
+  on.numerics.sleeping.still_speed = 1e-30;  // nothing is ever this still: no one sleeps
+  dem::World off_world(bed_scene(false), 1), on_world(on, 1);
+  CHECK(off_world.scene().effects.describe().find("sleeping") == std::string::npos);
+  CHECK(on_world.scene().effects.describe().find("sleeping") != std::string::npos);
+  off_world.state().bodies[0].velocity = on_world.state().bodies[0].velocity = Vec3(0, 0, -0.3);
+  REQUIRE(off_world.run(1500).ok());
+  REQUIRE(on_world.run(1500).ok());
+  CHECK(on_world.sleep_tally().checks > 10);
+  CHECK(on_world.asleep_count() == 0);
+  CHECK(on_world.neighbors().builds == off_world.neighbors().builds);
+  CHECK(on_world.state().position == off_world.state().position);
+  CHECK(on_world.state().velocity == off_world.state().velocity);
+  CHECK(on_world.neighbors().sphere_pairs.shear == off_world.neighbors().sphere_pairs.shear);
+  CHECK(off_world.sleep_tally().checks == 0);
+  CHECK(off_world.save_checkpoint().still_time.empty());
+}
+
+TEST_CASE("a checkpoint with sleepers resumes bit for bit", "[engine][sleeping][checkpoint]") {
+  const dem::SceneDesc desc = bed_scene(true);
+  dem::World straight(desc, 1);
+  REQUIRE(straight.run(kSettle).ok());
+  straight.state().bodies[0].velocity = Vec3(0, 0, -0.3);
+  REQUIRE(straight.run(200).ok());  // the bar moving, not yet touching
+  const dem::Checkpoint c = straight.save_checkpoint();
+  REQUIRE(c.asleep.size() >= 15);
+  REQUIRE(straight.run(600).ok());  // it wakes grains after the checkpoint
+  CHECK(straight.sleep_tally().woke > c.sleep.woke);
+
+  dem::World resumed(desc, 1);
+  resumed.load_checkpoint(c);
+  CHECK(resumed.asleep_count() == static_cast<int>(c.asleep.size()));
+  REQUIRE(resumed.run(600).ok());
+  CHECK(resumed.state_hash() == straight.state_hash());
+  CHECK(resumed.sleep_tally().woke == straight.sleep_tally().woke);
+  CHECK(resumed.sleep_tally().awake_fraction_sum == straight.sleep_tally().awake_fraction_sum);
+
+  SECTION("and a checkpoint that forgot its sleepers does not") {
+    dem::Checkpoint forgetful = c;
+    forgetful.asleep.clear();
+    dem::World amnesiac(desc, 1);
+    amnesiac.load_checkpoint(forgetful);
+    REQUIRE(amnesiac.run(600).ok());
+    CHECK(max_distance(amnesiac.state().position, straight.state().position, static_cast<int>(desc.spheres.size())) > 0.0);
+  }
+  SECTION("a checkpoint putting a frozen sphere to sleep is refused") {
+    dem::Checkpoint bad = c;
+    bad.asleep.insert(bad.asleep.begin(), 0);  // sphere 0 is the floor's
+    dem::World other(desc, 1);
+    CHECK_THROWS_AS(other.load_checkpoint(bad), dem::SceneError);
+  }
+}
