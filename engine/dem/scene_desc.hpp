@@ -75,8 +75,9 @@ struct EffectOverrides {
 // far from every moving body, is held where it is: not integrated, and its pairs with
 // other held (sleeping or frozen) spheres are not listed, so it costs almost nothing.
 // Towards awake spheres it acts as a frozen sphere of its own mass (it pushes back, its
-// velocity is zero). It wakes when a moving body's bounding sphere comes within
-// wake_distance, or when an awake sphere faster than wake_speed is within the skin of it.
+// velocity is zero). It wakes when the box around a moving body's active members comes
+// within wake_distance (then all sleepers within 1.5 wake_distance wake at once), or
+// when an awake sphere faster than wake_speed touches it.
 // The tangential history of a pair of two held spheres is dropped at the rebuild that
 // unlists it and restarts at zero when one wakes: part of what sleeping costs in accuracy.
 // A value of 0 takes the default, from the largest free diameter d and gravity g:
@@ -88,10 +89,11 @@ struct Sleeping {
   // 2 sqrt(2 d / g) (0.11 s for 16 mm): twice the time gravity takes to move an
   // unsupported grain a diameter, so a still grain is a supported one
   double still_time = 0.0;  // s
-  // 2 d from a moving body's bounding sphere: the grains a wheel pushes into the bed
-  // within a few checks, and the layer it rests on, are always awake
+  // 2 d from a moving body's active members: the grains a wheel pushes within a few
+  // checks, and the layers it rests on, are always awake
   double wake_distance = 0.0;  // m
-  // 2 still_speed: above the sleeping threshold, so grains just settling wake no one
+  // 5 still_speed: well above the sleeping threshold, so grains jostling at rest wake no
+  // one (at 2 still_speed the benchmark bed woke about as often as it slept)
   double wake_speed = 0.0;  // m/s
   // 0.25 R / (1 m/s) (2 ms for 16 mm): a grain thrown at 1 m/s moves a quarter of a
   // radius between decisions, so a sleeper it hits wakes before the hit is over

@@ -10,46 +10,50 @@ double grain_speed(const Scene& sc, const State& st, int i) {
   return std::max(st.velocity[i].norm(), st.spin[i].norm() * sc.radius[i]);
 }
 
-// A moving body's bounding sphere grown by the wake distance.
+// The box around a moving body's active members (those near soil), grown by the wake
+// distance. Members become active at a rebuild when a sphere, asleep or not, is within the
+// skin of them, so a body approaching the bed wakes it before it touches. The box does not
+// wrap across periodic faces.
 struct Reach {
-  Vec3 centre;
-  double radius;
+  Vec3 lo, hi;
 };
 
 }  // namespace
 
-bool update_sleep(Scene& sc, State& st, const NeighborSearch& nb, SleepBook& book, double interval) {
+SleepChange update_sleep(Scene& sc, State& st, const NeighborSearch& nb, SleepBook& book, double interval) {
   const Sleeping& cfg = sc.numerics.sleeping;
   const int n = sc.sphere_count;
   book.still_time.resize(n, 0.0);
   std::vector<Reach> reaches;
   for (size_t b = 0; b < sc.bodies.size(); ++b) {
     const BodyState& bs = st.bodies[b];
-    const double reach = sc.bodies[b].reach;
-    if (bs.velocity.norm() + bs.spin.norm() * reach > cfg.still_speed)
-      reaches.push_back({bs.position, reach + cfg.wake_distance});
-  }
-  const auto near_moving_body = [&](int i) {
-    for (const Reach& r : reaches) {
-      Vec3 dx = st.position[i] - r.centre;
-      nb.wrap.minimum_image(dx);
-      const double within = r.radius + sc.radius[i];
-      if (dx.squaredNorm() < within * within) return true;
+    const std::vector<int>& active = nb.active_members[b];
+    if (active.empty() || bs.velocity.norm() + bs.spin.norm() * sc.bodies[b].reach <= cfg.still_speed) continue;
+    Reach r{Vec3::Constant(1e300), Vec3::Constant(-1e300)};
+    for (const int m : active) {
+      r.lo = r.lo.cwiseMin(st.position[m] - Vec3::Constant(sc.radius[m]));
+      r.hi = r.hi.cwiseMax(st.position[m] + Vec3::Constant(sc.radius[m]));
     }
+    reaches.push_back(r);
+  }
+  const auto near_moving_body = [&](int i, double distance) {
+    const Vec3 grow = Vec3::Constant(sc.radius[i] + distance);
+    for (const Reach& r : reaches)
+      if (((st.position[i] + grow).array() > r.lo.array()).all() && ((st.position[i] - grow).array() < r.hi.array()).all())
+        return true;
     return false;
   };
-  bool changed = false;
+  SleepChange change;
   const auto wake = [&](int i) {
     sc.frozen[i] = 0;
     book.still_time[i] = 0.0;
     ++book.tally.woke;
-    changed = true;
+    ++change.woke;
   };
 
-  // 1. sleepers with a fast awake neighbour within the skin (one that just woke has v = 0
-  // and wakes no one yet: waking spreads one neighbour per check, as fast as motion does)
+  // 1. sleepers touched by a fast awake neighbour (one that just woke has v = 0 and wakes
+  // no one yet: waking spreads one neighbour per check, as far as motion does)
   const PairList& list = nb.sphere_pairs;
-  const double skin = sc.numerics.skin;
   for (int r = 0; r < list.rows(); ++r) {
     const int i = list.row_particle[r];
     for (int k = list.offsets[r]; k < list.offsets[r + 1]; ++k) {
@@ -59,35 +63,40 @@ bool update_sleep(Scene& sc, State& st, const NeighborSearch& nb, SleepBook& boo
       const int awake = fi == 0 ? i : j, sleeper = fi == 0 ? j : i;
       if (grain_speed(sc, st, awake) <= cfg.wake_speed) continue;
       const Vec3 dx = st.position[i] - st.position[j] + nb.wrap.image_shift[list.image[k]];
-      const double reach = sc.radius[i] + sc.radius[j] + skin;
+      const double reach = sc.radius[i] + sc.radius[j];
       if (dx.squaredNorm() < reach * reach) wake(sleeper);
     }
   }
 
-  // 2. every free sphere: near a moving body it is awake; far from one, still long enough, asleep
+  // 2. sleepers near a moving body: once one is within wake_distance, all within 1.5 times
+  // it wake, so a body advancing slowly wakes a slab every few checks, not a sliver at
+  // each (every wake costs a rebuild)
+  const double margin = 1.5 * cfg.wake_distance;
+  bool body_wakes = false;
+  for (int i = 0; i < n && !reaches.empty() && !body_wakes; ++i)
+    body_wakes = sc.frozen[i] == kAsleep && near_moving_body(i, cfg.wake_distance);
+  for (int i = 0; i < n && body_wakes; ++i)
+    if (sc.frozen[i] == kAsleep && near_moving_body(i, margin)) wake(i);
+
+  // 3. awake free spheres still for still_time, and beyond the margin of moving bodies, fall asleep
   int awake = 0, asleep = 0;
   for (int i = 0; i < n; ++i) {
     if (sc.frozen[i] == kFrozen) continue;
-    if (sc.frozen[i] == kAsleep) {
-      if (near_moving_body(i)) wake(i);
-    } else if (grain_speed(sc, st, i) < cfg.still_speed && !near_moving_body(i)) {
-      book.still_time[i] += interval;
-      if (book.still_time[i] >= cfg.still_time) {
-        sc.frozen[i] = kAsleep;
-        book.still_time[i] = 0.0;
-        st.velocity[i].setZero();
-        st.spin[i].setZero();
-        ++book.tally.fell_asleep;
-        changed = true;
-      }
-    } else {
+    const bool still = sc.frozen[i] == 0 && grain_speed(sc, st, i) < cfg.still_speed && !near_moving_body(i, margin);
+    if (sc.frozen[i] == 0) book.still_time[i] = still ? book.still_time[i] + interval : 0.0;
+    if (still && book.still_time[i] >= cfg.still_time) {
+      sc.frozen[i] = kAsleep;
       book.still_time[i] = 0.0;
+      st.velocity[i].setZero();
+      st.spin[i].setZero();
+      ++book.tally.fell_asleep;
+      ++change.fell_asleep;
     }
     (sc.frozen[i] == kAsleep ? asleep : awake) += 1;
   }
   ++book.tally.checks;
   book.tally.awake_fraction_sum += awake + asleep > 0 ? static_cast<double>(awake) / (awake + asleep) : 1.0;
-  return changed;
+  return change;
 }
 
 }  // namespace dem

@@ -20,10 +20,16 @@ struct SleepBook {
   SleepTally tally;
 };
 
+struct SleepChange {
+  int woke = 0, fell_asleep = 0;
+};
+
 // One round of decisions, `interval` seconds after the last: wakes sleepers near a moving
-// body or a fast awake neighbour, puts to sleep awake spheres still for still_time and
-// away from moving bodies. True when the set changed (the lists must then be rebuilt).
-// O(spheres + listed sphere pairs), made every Sleeping::check_interval.
-bool update_sleep(Scene& scene, State& state, const NeighborSearch& neighbors, SleepBook& book, double interval);
+// body or touched by a fast awake neighbour, puts to sleep awake spheres still for
+// still_time and away from moving bodies. O(spheres + listed sphere pairs), made every
+// Sleeping::check_interval. A sphere that woke must be listed against its held neighbours
+// before the next force evaluation (World rebuilds at once); one that fell asleep may stay
+// listed a while (it only costs its pairs).
+SleepChange update_sleep(Scene& scene, State& state, const NeighborSearch& neighbors, SleepBook& book, double interval);
 
 }  // namespace dem

@@ -71,10 +71,14 @@ StepStatus World::step() {
   lap(times_.members);
 
   // 3. sleep/wake decisions every few steps (sleeping soil), then the neighbour lists,
-  // when something may have crossed half the skin or a sphere woke or fell asleep
-  const bool slept_or_woke = sleep_every_ > 0 && state_.step % sleep_every_ == 0 &&
-                             update_sleep(scene_, state_, neighbors_, sleep_, static_cast<double>(sleep_every_) * dt);
-  if (slept_or_woke || neighbors_.needs_rebuild(scene_, state_, drift.max_shift_sq))
+  // when something may have crossed half the skin or a sphere woke; new sleepers are
+  // unlisted at the next rebuild, or at every 8th check at the latest (rebuilds cost O(N))
+  bool relist = false;
+  if (sleep_every_ > 0 && state_.step % sleep_every_ == 0) {
+    const SleepChange c = update_sleep(scene_, state_, neighbors_, sleep_, static_cast<double>(sleep_every_) * dt);
+    relist = c.woke > 0 || (c.fell_asleep > 0 && sleep_.tally.checks % 8 == 0);
+  }
+  if (relist || neighbors_.needs_rebuild(scene_, state_, drift.max_shift_sq))
     neighbors_.build(scene_, state_, threads_);
   lap(times_.neighbors);
 
