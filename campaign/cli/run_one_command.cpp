@@ -69,10 +69,14 @@ int run_one(const RunOneOptions& o, const CliStreams& io) {
              s.drive.rest_time + s.drive.ramp_time + s.drive.hold_time, s.drive.dt);
   const terra::WheelTestResult r = run_scene(s, bed, run);
   fmt::print(io.out, "effects: {}; grains thrown off the bed: {}\n", r.effects, r.escaped_grains);
-  fmt::print(io.out, "simulated {:.3f} s in {:.1f} s wall ({:.1f} s per simulated second); gains k_v {:.4g} N s/m, "
-             "k_w {:.4g} N m s\n",
-             r.simulated_time, r.wall_seconds, r.wall_seconds / std::max(r.simulated_time, 1e-12),
+  const double sim = std::max(r.simulated_time, 1e-12);
+  fmt::print(io.out, "simulated {:.3f} s in {:.1f} s wall ({:.1f} s per simulated second), {:.1f} s CPU ({:.1f} s "
+             "per simulated second); gains k_v {:.4g} N s/m, k_w {:.4g} N m s\n",
+             r.simulated_time, r.wall_seconds, r.wall_seconds / sim, r.cpu_seconds, r.cpu_seconds / sim,
              r.gains.force_per_speed_error, r.gains.torque_per_spin_error);
+  if (r.sleep.checks > 0)
+    fmt::print(io.out, "sleeping: mean awake fraction {:.4f} over {} checks; {} fell asleep, {} woke\n",
+               r.sleep.mean_awake_fraction(), r.sleep.checks, r.sleep.fell_asleep, r.sleep.woke);
   if (!r.completed) {
     fmt::print(io.err, "campaign run-one: the run stopped: {}\n", r.status.message);
     return 3;

@@ -37,6 +37,10 @@ RunOutcome outcome_of(const terra::WheelTestResult& r, const terra::WheelTestPar
          {"p05", st.p05},   {"p25", st.p25},             {"p50", st.p50},       {"p75", st.p75},
          {"p95", st.p95},   {"max", st.max},             {"samples", static_cast<double>(st.samples)}};
   }
+  if (r.sleep.checks > 0)  // sleeping soil was on: how much of it slept (effects names it too)
+    o.metrics["sleeping"] = {{"mean_awake_fraction", r.sleep.mean_awake_fraction()},
+                             {"fell_asleep", static_cast<double>(r.sleep.fell_asleep)},
+                             {"woke", static_cast<double>(r.sleep.woke)}};
   for (const auto& [name, values] : r.at_times)
     for (size_t k = 0; k < values.size() && k < p.report_times.size(); ++k) {
       char key[48];

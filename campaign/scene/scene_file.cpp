@@ -16,7 +16,7 @@ namespace {
 using D = Dimension;
 
 // the keys of each section: check_keys and study overrides (is_scene_key) use the same lists
-constexpr std::array<std::string_view, 5> kSections{"experiment", "wheel", "bed", "drive", "outputs"};
+constexpr std::array<std::string_view, 6> kSections{"experiment", "wheel", "bed", "drive", "sleep", "outputs"};
 constexpr std::array<std::string_view, 3> kWheelKeys{"type", "mass", "member_scale"};
 constexpr std::array<std::string_view, 10> kBedKeys{"width", "length", "depth", "amplitude", "wavenumber",
                                                     "phase", "min_diameter", "max_diameter", "seed", "block_side"};
@@ -24,6 +24,8 @@ constexpr std::array<std::string_view, 17> kDriveKeys{
     "forward_speed", "slip", "spin", "rest", "ramp", "hold", "window", "periods", "lead_in",
     "min_periods", "dt", "sample_interval", "slip_tolerance", "speed_tolerance", "report_times",
     "force_gain", "torque_gain"};
+constexpr std::array<std::string_view, 6> kSleepKeys{"enabled",       "still_speed", "still_time",
+                                                     "wake_distance", "wake_speed",  "check_interval"};
 constexpr std::array<std::string_view, 2> kOutputKeys{"series", "snapshot_interval"};
 
 terra::Experiment experiment_from(const YamlNode& node) {
@@ -137,6 +139,25 @@ void read_drive(const YamlNode& drive, SceneFile& s) {
   s.block.dt = d.dt;
 }
 
+// sleep: values left out (or 0) take the engine's defaults, from the grain size (dem::Sleeping)
+void read_sleep(const YamlNode& sleep, SceneFile& s) {
+  sleep.check_keys(kSleepKeys);
+  dem::Sleeping& z = s.drive.sleeping;
+  z.enabled = sleep.optional<bool>("enabled", false);
+  z.still_speed = quantity_or(sleep, "still_speed", D::kSpeed, 0.0);
+  z.still_time = quantity_or(sleep, "still_time", D::kTime, 0.0);
+  z.wake_distance = quantity_or(sleep, "wake_distance", D::kLength, 0.0);
+  z.wake_speed = quantity_or(sleep, "wake_speed", D::kSpeed, 0.0);
+  z.check_interval = quantity_or(sleep, "check_interval", D::kTime, 0.0);
+  const std::pair<std::string_view, double> values[] = {{"still_speed", z.still_speed},
+                                                        {"still_time", z.still_time},
+                                                        {"wake_distance", z.wake_distance},
+                                                        {"wake_speed", z.wake_speed},
+                                                        {"check_interval", z.check_interval}};
+  for (const auto& [key, value] : values)
+    if (value < 0) sleep.at(key).fail("must not be negative");
+}
+
 // bed.length: auto (see the header)
 double auto_bed_length(const SceneFile& s) {
   const double outer = terra::outer_radius(s.wheel);
@@ -168,6 +189,7 @@ SceneFile load_scene(const YamlNode& root) {
     s.bed.length = auto_bed_length(s);
     s.block.height = terra::required_block_height(s.bed, s.block.max_diameter) * 1.05;
   }
+  if (const auto sleep = root.find("sleep")) read_sleep(*sleep, s);
   if (const auto outputs = root.find("outputs")) {
     outputs->check_keys(kOutputKeys);
     s.write_series = outputs->optional<bool>("series", true);
@@ -184,6 +206,7 @@ bool is_scene_key(std::string_view path) {
   if (section == "wheel") return in(kWheelKeys);
   if (section == "bed") return in(kBedKeys);
   if (section == "drive") return in(kDriveKeys);
+  if (section == "sleep") return in(kSleepKeys);
   if (section == "outputs") return in(kOutputKeys);
   return false;
 }
@@ -192,7 +215,7 @@ SceneFile load_scene_file(const std::filesystem::path& path) { return load_scene
 
 std::vector<std::pair<std::string, std::string>> physics_fields(const SceneFile& s) {
   const terra::WheelTestParams& d = s.drive;
-  return {
+  std::vector<std::pair<std::string, std::string>> fields = {
       {"experiment", terra::experiment_name(d.experiment)},
       {"wheel.type", s.wheel_type},
       {"wheel.mass", exact(s.wheel.mass)},
@@ -223,6 +246,16 @@ std::vector<std::pair<std::string, std::string>> physics_fields(const SceneFile&
       {"drive.force_gain", exact(d.gains.force_per_speed_error)},
       {"drive.torque_gain", exact(d.gains.torque_per_spin_error)},
   };
+  // sleeping soil only when on: a scene without it hashes to the id it had before the
+  // section existed, so earlier runs and their records stay valid
+  if (const dem::Sleeping& z = d.sleeping; z.enabled)
+    fields.insert(fields.end(), {{"sleep.enabled", "true"},
+                                 {"sleep.still_speed", exact(z.still_speed)},
+                                 {"sleep.still_time", exact(z.still_time)},
+                                 {"sleep.wake_distance", exact(z.wake_distance)},
+                                 {"sleep.wake_speed", exact(z.wake_speed)},
+                                 {"sleep.check_interval", exact(z.check_interval)}});
+  return fields;
 }
 
 

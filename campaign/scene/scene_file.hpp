@@ -16,7 +16,12 @@
 //   bed: {width: 0.3 m, length: 2.5 m, depth: 0.15 m, amplitude: 19.5 mm, wavenumber: 32.2 rad/m,
 //         min_diameter: 4 mm, max_diameter: 8 mm, seed: 1}
 //   drive: {forward_speed: 0.1 m/s, slip: 0.05, rest: 0.5 s, ramp: 0.5 s, hold: 19 s, window: 10 s, dt: 3e-5}
+//   sleep: {enabled: false, still_speed: 0, still_time: 0, wake_distance: 0, wake_speed: 0,
+//           check_interval: 0}   # sleeping soil (dem::Sleeping); 0: the engine's default
 //   outputs: {series: true, snapshot_interval: 0}
+//
+// The sleep fields are physics fields only when sleeping is enabled: a scene without
+// it keeps the run id it had before the section existed.
 //
 // Derived values (resolved when the scene is read, so a run's record holds the
 // numbers it ran with):

@@ -89,6 +89,26 @@ TEST_CASE("run ids hash the physics fields and survive a resolved round trip", "
     // threads and folders are not scene fields at all
     CHECK_THAT(campaign::run_key_text(load_study(a).runs.at(0).scene), !Contains("thread") && !Contains("dir"));
   }
+  SECTION("sleeping soil enters the id only when enabled, so earlier ids stay valid") {
+    const std::string off = write_file("off.yaml", std::string(kBase) + "  sleep: {enabled: false, still_time: 0.2 s}\n");
+    const std::string on = write_file("on.yaml", std::string(kBase) + "  sleep: {enabled: true}\n");
+    const std::string on2 = write_file("on2.yaml", std::string(kBase) + "matrix: {set: {sleep.enabled: true, sleep.still_time: 200 ms}}\n");
+    const campaign::Study base = load_study(write_file("base.yaml", kBase));
+    CHECK(load_study(off).runs.at(0).id == base.runs.at(0).id);
+    CHECK_THAT(campaign::run_key_text(base.runs.at(0).scene), !Contains("sleep"));
+    const campaign::Study study_on = load_study(on), study_on2 = load_study(on2);
+    const campaign::SceneFile& s_on = study_on.runs.at(0).scene;
+    CHECK(s_on.drive.sleeping.enabled);
+    CHECK_THAT(campaign::run_key_text(s_on), Contains("sleep.enabled=true"));
+    CHECK(study_on.runs.at(0).id != base.runs.at(0).id);
+    const campaign::SceneFile& s_on2 = study_on2.runs.at(0).scene;
+    CHECK(s_on2.drive.sleeping.still_time == 0.2);
+    CHECK(study_on2.runs.at(0).id != study_on.runs.at(0).id);
+    const std::string path = write_file("resolved_on.yaml", campaign::resolved_scene_yaml(s_on2));
+    CHECK(campaign::run_id(campaign::load_scene_file(path)) == study_on2.runs.at(0).id);
+    CHECK_THROWS_WITH(load_study(write_file("bad.yaml", std::string(kBase) + "  sleep: {enabled: true, nap: 1}\n")),
+                      Contains("nap"));
+  }
 }
 
 TEST_CASE("product, zip, rows, set and exclude combine as documented", "[study]") {
