@@ -70,7 +70,7 @@ void resolve_sleeping(Scene& sc) {
   if (s.still_time <= 0) s.still_time = 2.0 * std::sqrt(2.0 * d / g);
   if (s.wake_distance <= 0) s.wake_distance = 2.0 * d;
   if (s.wake_speed <= 0) s.wake_speed = 5.0 * s.still_speed;
-  if (s.check_interval <= 0) s.check_interval = 0.25 * sc.max_free_radius / 1.0;
+  if (s.check_interval <= 0) s.check_interval = sc.max_free_radius / 1.0;
 }
 
 std::string fmt_vec(const Vec3& v) {

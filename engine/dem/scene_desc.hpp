@@ -95,8 +95,9 @@ struct Sleeping {
   // 5 still_speed: well above the sleeping threshold, so grains jostling at rest wake no
   // one (at 2 still_speed the benchmark bed woke about as often as it slept)
   double wake_speed = 0.0;  // m/s
-  // 0.25 R / (1 m/s) (2 ms for 16 mm): a grain thrown at 1 m/s moves a quarter of a
-  // radius between decisions, so a sleeper it hits wakes before the hit is over
+  // R / (1 m/s) (8 ms for 16 mm): a grain thrown at 1 m/s moves a radius between
+  // decisions. A wake rebuilds the lists, O(N): at a quarter of this the benchmark's
+  // 0.75 m bed rebuilt at almost every check and cost more asleep than awake
   double check_interval = 0.0;  // s between sleep/wake decisions (rounded to whole steps)
 };
 
