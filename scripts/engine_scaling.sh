@@ -24,7 +24,7 @@ done
 {
   echo "# Engine throughput on the wheel-soil scene (wheel_bench)"
   echo
-  echo "The MER wheel (members at the grain scale) dropped on a flat bed 0.3 m wide and 0.15 m"
+  echo "The MER wheel (members at the grain scale) set on a flat bed 0.3 m wide and 0.15 m"
   echo "deep of the paper's soil (4-8 mm grains times the grain scale), driven at 0.1 m/s and"
   echo "slip 0.3 for $steps steps of 0.45 Rayleigh times. $(date -u +%Y-%m-%d), $(nproc) cores,"
   echo "commit $(git rev-parse --short HEAD), load before the run: $(cut -d' ' -f1-3 /proc/loadavg)."

@@ -17,7 +17,25 @@ scene:
 default_preset: default
 presets:
   paper: {}
+  fine:
+    # What the accuracy-cost ladder (studies/accuracy_cost.yaml, results/accuracy_cost.md)
+    # says buys most per hour past the default: grains, members and dt 1.5x the paper's
+    # (6-12 mm, dt 0.45 Rayleigh times) in the paper's 0.15 m deep bed. Against the finest
+    # level (the paper's grains, wheel and depth) its drawbar pull is within 2.0 +- 1.5 N at
+    # slip 0.05 on A 19.5 mm (default: 8.3 +- 1.9 N) and 6.1 +- 0.9 N on flat soil at slip
+    # 0.3 (default 4.9 +- 1.9 N), torque within 0.01 / 0.54 N m, sinkage within 2 / 1 mm, at
+    # about 7x the default's CPU time (0.149 vs 0.022 core-h for the rough run): an
+    # estimated 11 core-hours for the study, a night on 2 cores (`campaign plan --preset fine`).
+    wheel: {member_scale: 1.5}
+    bed: {width: 0.3 m, length: auto, depth: 0.15 m, min_diameter: ~, max_diameter: ~, grain_scale: 1.5}
+    drive: {rest: 0.2 s, ramp: 0.2 s, periods: 2, lead_in: 0.3 s, hold: 2.3 s, window: 2 s, dt: ~,
+            dt_fraction: 0.45, slip_tolerance: 0.02}
   default:
+    # Kept as the default after the accuracy-cost ladder (results/accuracy_cost.md): the
+    # largest level whose 63 runs finish within the hour on 2 cores. It gets torque within
+    # 0.15 N m and sinkage within 7 mm of the finest level, but drawbar pull 5-8 N high
+    # (at slip 0.05 it reads -1.5 N against -9.8 N at the paper's grains and -11.0 N in the
+    # paper); that is grain size, not depth (0.15 m deep at this size moved it by 1 N).
     # Laptop size, chosen from measured runs (1 thread each, 2026-12-12): grains twice the
     # paper's (8-16 mm), so the Rayleigh limit (6.66e-5 s) allows dt = 6e-5 s, the same
     # 0.45 of it as the paper's 3e-5 s on 4-8 mm; a bed 0.3 m wide (a 0.2 m bed put the

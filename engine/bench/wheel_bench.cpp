@@ -4,7 +4,8 @@
 //
 // Pours one periodic block of the paper's soil (4-8 mm grains times --grain-scale),
 // tiles and carves a flat bed of --width x --length x --depth from it (not timed),
-// drops the MER wheel on it and drives it at slip 0.3 and 0.1 m/s for --steps steps
+// sets the MER wheel on it (grouser tips at the surface, so its members are in
+// contact from the first step) and drives it at slip 0.3 and 0.1 m/s for --steps steps
 // (PAPER.md Table 6's drive, the rough study's flat control), and prints what the
 // stepping cost: soil-sphere-steps per second, the share of each stage of the step,
 // and the peak memory per particle. One size per process, so the memory is its own.
@@ -78,6 +79,7 @@ int main(int argc, char** argv) {
   drive.window = drive.hold_time;
   drive.min_periods = 0;
   drive.slip_tolerance = drive.speed_tolerance = 1.0;  // the drive only sets the scene in motion
+  drive.drop_gap = 0.0;  // grousers on the surface: the wheel is in contact from the first step
   const terra::WheelTestResult r = terra::run_wheel_test(soil, terra::make_wheel_spec(wheel), drive, threads);
   if (!r.completed) {
     fmt::print(stderr, "wheel_bench: the run stopped: {}\n", r.status.message);

@@ -71,6 +71,36 @@ struct EffectOverrides {
   bool allow_rolling = true;
 };
 
+// Sleeping soil (DESIGN.md, issue #6): a free sphere that has been still for a while,
+// far from every moving body, is held where it is: not integrated, and its pairs with
+// other held (sleeping or frozen) spheres are not listed, so it costs almost nothing.
+// Towards awake spheres it acts as a frozen sphere of its own mass (it pushes back, its
+// velocity is zero). It wakes when the box around a moving body's active members comes
+// within wake_distance (then all sleepers within 1.5 wake_distance wake at once), or
+// when an awake sphere faster than wake_speed touches it.
+// The tangential history of a pair of two held spheres is dropped at the rebuild that
+// unlists it and restarts at zero when one wakes: part of what sleeping costs in accuracy.
+// A value of 0 takes the default, from the largest free diameter d and gravity g:
+struct Sleeping {
+  bool enabled = false;  // off: the step loop is exactly the one without this struct
+  // 0.01 sqrt(g d) (4 mm/s for d = 16 mm): a grain this slow has a kinetic energy of
+  // 5e-5 m g d, the scale below which a bed counts as settled (terra/settle.hpp)
+  double still_speed = 0.0;  // m/s; |v| and |w| R both below it count as still
+  // 2 sqrt(2 d / g) (0.11 s for 16 mm): twice the time gravity takes to move an
+  // unsupported grain a diameter, so a still grain is a supported one
+  double still_time = 0.0;  // s
+  // 2 d from a moving body's active members: the grains a wheel pushes within a few
+  // checks, and the layers it rests on, are always awake
+  double wake_distance = 0.0;  // m
+  // 5 still_speed: well above the sleeping threshold, so grains jostling at rest wake no
+  // one (at 2 still_speed the benchmark bed woke about as often as it slept)
+  double wake_speed = 0.0;  // m/s
+  // R / (1 m/s) (8 ms for 16 mm): a grain thrown at 1 m/s moves a radius between
+  // decisions. A wake rebuilds the lists, O(N): at a quarter of this the benchmark's
+  // 0.75 m bed rebuilt at almost every check and cost more asleep than awake
+  double check_interval = 0.0;  // s between sleep/wake decisions (rounded to whole steps)
+};
+
 struct Numerics {
   double dt = 3e-5;                     // s
   double skin = 0.0;                    // Verlet skin, m; 0 = half the largest free radius
@@ -82,6 +112,7 @@ struct Numerics {
   // spheres may still land on it; with frozen or retired ones it exerts nothing).
   // Wheel scenes set it, since a grain thrown over the bed's edge falls out for good.
   bool retire_escaped = false;
+  Sleeping sleeping;
 };
 
 struct SceneDesc {

@@ -81,6 +81,7 @@ struct WheelTestParams {
   double dt = 3e-5;
   double max_rayleigh_fraction = 0.5;
   dem::EffectOverrides effects;
+  dem::Sleeping sleeping;       // sleeping soil (off by default; dem/scene_desc.hpp)
   WheelTestParams();
 };
 
@@ -118,6 +119,8 @@ struct WheelTestResult {
   // wall_seconds: this process's stepping only, not the runs before a resume
   double simulated_time = 0.0, wall_seconds = 0.0;
   dem::StageTimes stage_seconds;  // where this process's stepping went (World::stage_times)
+  double cpu_seconds = 0.0;       // this process's CPU time over the same stepping (all threads)
+  dem::SleepTally sleep;          // sleeping soil: how much slept (checks 0 when off)
   double window_start = 0.0, window_end = 0.0;
   bool stopped_early = false;     // the targets were met before the planned end
   std::map<std::string, WindowStats> stats;  // drawbar_pull, torque, sinkage, slip, ...
