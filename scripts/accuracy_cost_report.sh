@@ -32,6 +32,24 @@ HEAD
 "$C" export studies/accuracy_cost.yaml --table accuracy-cost --db "$DB"
 cat <<'MID'
 
+## What the table says (2026-12-13 run)
+
+- **Drawbar pull is the quantity that needs resolution.** At slip 0.05 on the rough
+  profile it goes −1.47 ± 1.62 N (the default preset's level, 2×, 0.08 m), −2.45 (2×,
+  0.15 m), −7.75 (1.5×), −9.67 (1.25×) to −9.79 ± 1.01 N at the paper's grains; the
+  paper reports −11.02 N on the flat bed at that slip. On the flat bed at slip 0.3 it
+  falls from 15.4–19.7 N at 2× to 10.48 ± 0.51 N at 1× (paper: 8.56 N). Depth alone (2×,
+  0.08 → 0.15 m) moves it by about 1 N at slip 0.05; grain size moves it by 8.
+- **Torque and sinkage converge sooner.** From 2.5× on, torque is within 0.4 N m of the
+  finest on the rough profile and sinkage within 2 SE from 1.5×; the 3× and 4× levels
+  get every quantity wrong (sinkage by 13–24 mm): below 2.5× grains the bed no longer
+  behaves like the paper's soil (at 4× a 0.08 m bed is three grains deep).
+- **Cost goes as about s^-4.** From 0.001 core-h (4×) to 0.88 core-h (1×) for the 4.6 s
+  rough run and 0.35 core-h for the 2.7 s flat one: a factor of 2 in grain size is a
+  factor of about 16 in time (8 in spheres, 2 in steps).
+
+MID
+cat <<'MID'
 ## Figure
 
 ```
@@ -49,14 +67,20 @@ cat <<'TAIL'
 with c and α fitted (least squares in log-log) to every done run in the database, the
 ladder's up to its finest level included; the wall time assumes one single-thread run per
 worker (a campaign of many runs parallelises as processes, with no thread scaling loss).
-A 32-core node is projected as 32 such workers at this machine's per-core speed:
+A 32-core node is projected as 32 such workers at this machine's per-core speed (memory
+is not the limit: 620 B per particle, results/engine_scaling.md, so a paper-size rough run
+of 545,000 spheres and the 93,557-sphere wheel needs about 0.4 GB). The fitted exponent
+(α ≈ 1.16) also carries the wheel's members, which grow with resolution along the ladder;
+with α = 1 (throughput independent of size, as results/engine_scaling.md measures for the
+bed alone) the paper's rough study would be about 20 % cheaper than projected here.
 
 TAIL
-for s in rough_terrain smooth_slip_sweep wheel_digging; do
+for sp in rough_terrain:fine rough_terrain:paper smooth_slip_sweep:paper wheel_digging:paper; do
+  s=${sp%%:*} p=${sp##*:}
   for j in 2 32; do
     echo '```'
-    echo "\$ campaign plan studies/$s.yaml --preset paper --db results/campaign.db -j $j | tail -2"
-    "$C" plan "studies/$s.yaml" --preset paper --db "$DB" -j "$j" | tail -2
+    echo "\$ campaign plan studies/$s.yaml --preset $p --db results/campaign.db -j $j | tail -1"
+    "$C" plan "studies/$s.yaml" --preset "$p" --db "$DB" -j "$j" --work-dir /nonexistent | tail -1
     echo '```'
   done
 done
