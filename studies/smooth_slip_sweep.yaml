@@ -14,6 +14,10 @@ default_preset: default
 presets:
   paper: {}
   default:
+    # Kept after the accuracy-cost ladder (results/accuracy_cost.md, MER wheel): at these
+    # grains torque and sinkage trends hold but the drawbar pull level is several newtons
+    # high (flat MER at slip 0.3: +4.9 +- 1.9 N against paper-size grains), so read this
+    # sweep's drawbar pull as a curve's shape; the ladder did not run the Ding wheel.
     # Laptop size (about 10 min on 2 cores), chosen from measured runs: 8-16 mm grains at
     # dt = 6e-5 s (0.45 of their Rayleigh limit, as the paper's 3e-5 s is of 4-8 mm), a
     # 0.3 m x 0.75 m x 0.1 m bed, the paper's wheel resolution, 6 s of hold averaged over

@@ -15,6 +15,10 @@ default_preset: default
 presets:
   paper: {}
   default:
+    # Kept after the accuracy-cost ladder (results/accuracy_cost.md): sinkage is the
+    # quantity that needs the finer grains (the 2x level sank 6-7 mm less than the
+    # paper-size level on the drives), so the digging sinkage here is likely low by
+    # that much; the paper's preset is 2 core-hours (`campaign plan --preset paper`).
     # Laptop size (about 10 min on 2 threads), chosen from measured runs: the paper's whole
     # schedule, bed width and depth (the wheel sinks 74 mm in 11 s on these grains:
     # a 0.1 m bed leaves too little free soil under it), a 0.5 m long bed, 8-16 mm grains,

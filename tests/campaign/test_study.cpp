@@ -43,7 +43,16 @@ TEST_CASE("the paper's studies expand to 63, 7 and 1 runs in every preset", "[st
   }
   const campaign::Study d = load_study(studies("rough_terrain.yaml"));
   CHECK(d.preset == "default");
-  CHECK(d.presets == std::vector<std::string>{"paper", "default", "smoke"});
+  CHECK(d.presets == std::vector<std::string>{"paper", "fine", "default", "smoke"});
+  // fine: the ladder's 1.5x level in the paper's depth (grain_scale and dt_fraction resolved)
+  const campaign::Study fine = load_study(studies("rough_terrain.yaml"), std::string("fine"));
+  CHECK(fine.runs.size() == 63);
+  CHECK(campaign::study_beds(fine).size() == 21);
+  CHECK(fine.runs[0].scene.block.min_diameter == 0.006);
+  CHECK(fine.runs[0].scene.bed.depth == 0.15);
+  CHECK(fine.runs[0].scene.drive.dt == Approx(4.49e-5).epsilon(1e-3));
+  // the accuracy-cost ladder: 8 levels of each of its 2 scenes
+  CHECK(load_study(studies("accuracy_cost.yaml")).runs.size() == 16);
 }
 
 TEST_CASE("the paper preset holds Table 6's values exactly", "[study]") {
