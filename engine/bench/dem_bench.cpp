@@ -14,26 +14,10 @@
 #include <string>
 
 #include "dem/world.hpp"
+#include "process_memory.hpp"
 #include "terra/bed_file.hpp"
 #include "terra/lattice_pour.hpp"
 
-namespace {
-
-double resident_megabytes() {
-  std::ifstream status("/proc/self/status");
-  std::string key;
-  while (status >> key) {
-    if (key == "VmRSS:") {
-      double kb = 0;
-      status >> kb;
-      return kb / 1024.0;
-    }
-    std::getline(status, key);
-  }
-  return 0.0;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Times the DEM engine on a settled bed of the paper's soil"};
@@ -59,7 +43,7 @@ int main(int argc, char** argv) {
   pour.particles = particles;
   pour.seed = seed;
   pour.dt = dt;
-  const double rss_before = resident_megabytes();
+  const double rss_before = bench::resident_megabytes();
   dem::SceneDesc desc = terra::lattice_pour(pour);
   desc.numerics.skin = skin;
   auto world = std::make_unique<dem::World>(desc, threads);
@@ -139,8 +123,8 @@ int main(int argc, char** argv) {
              100 * (after.neighbors - before.neighbors) / wall,
              100 * (after.forces - before.forces) / wall, 100 * (after.guards - before.guards) / wall);
   fmt::print("memory: {:.1f} MB resident for the scene, {:.0f} bytes per particle\n",
-             resident_megabytes() - rss_before,
-             (resident_megabytes() - rss_before) * 1048576.0 / particles);
+             bench::resident_megabytes() - rss_before,
+             (bench::resident_megabytes() - rss_before) * 1048576.0 / particles);
   fmt::print("particle-steps/s: {:.4g}\n", rate);
   return 0;
 }

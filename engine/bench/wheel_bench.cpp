@@ -15,28 +15,12 @@
 #include <fstream>
 #include <string>
 
+#include "process_memory.hpp"
 #include "terra/paper_material.hpp"
 #include "terra/soil_bed.hpp"
 #include "terra/wheel.hpp"
 #include "terra/wheel_test.hpp"
 
-namespace {
-
-// peak resident set of this process, MB
-double peak_resident_megabytes() {
-  std::ifstream status("/proc/self/status");
-  for (std::string key; status >> key;) {
-    if (key == "VmHWM:") {
-      double kb = 0;
-      status >> kb;
-      return kb / 1024.0;
-    }
-    std::getline(status, key);
-  }
-  return 0.0;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Times the wheel-soil scene (MER wheel on a flat bed) at one size and thread count"};
@@ -64,7 +48,7 @@ int main(int argc, char** argv) {
   bed.depth = depth;
   block.height = terra::required_block_height(bed, block.max_diameter) * 1.05;
   const terra::SoilBed soil = terra::tile_and_carve(terra::build_block(block, threads), bed, block.material, threads);
-  const double after_bed = peak_resident_megabytes();
+  const double after_bed = bench::peak_resident_megabytes();
 
   terra::WheelParams wheel = terra::WheelParams::mer();
   wheel.member_scale = member_scale > 0 ? member_scale : grain_scale;
@@ -96,7 +80,7 @@ int main(int argc, char** argv) {
              share(t.guards));
   // the peak is the run's when it exceeds the bed building's (it does from ~50,000 spheres)
   fmt::print("peak memory: {:.0f} MB ({:.0f} MB after building the bed), {:.0f} B per particle\n",
-             peak_resident_megabytes(), after_bed, peak_resident_megabytes() * 1048576.0 / particles);
+             bench::peak_resident_megabytes(), after_bed, bench::peak_resident_megabytes() * 1048576.0 / particles);
   fmt::print("soil-sphere-steps/s: {:.4g}\n", r.soil_particles * static_cast<double>(steps) / r.wall_seconds);
   return 0;
 }
