@@ -19,7 +19,11 @@ struct Cell {
 }  // namespace
 
 std::string applies_to_rough(PlotContext& ctx) {
-  return count_runs(ctx, "amplitude > 0") > 0 ? "" : "the study has no rough-profile runs (bed.amplitude > 0)";
+  if (count_runs(ctx, "amplitude > 0") == 0) return "the study has no rough-profile runs (bed.amplitude > 0)";
+  // a fidelity ladder's runs of one profile differ in resolution: side by side as if they
+  // were profiles they would mislead (its figure is accuracy-cost)
+  if (applies_to_ladder(ctx).empty()) return "a fidelity ladder: its runs differ in resolution, not in profile";
+  return "";
 }
 
 Drawing percent_change_map(PlotContext& ctx, const Quantity& q) {

@@ -312,6 +312,7 @@ matrix:
   INFO(plot.out << plot.err);
   REQUIRE(plot.code == 0);
   CHECK_THAT(plot.out, Contains("drew accuracy-cost"));
+  CHECK_THAT(plot.out, Contains("skipped slip-curve"));
   check_png(out / "accuracy-cost.png");
   check_svg(out / "accuracy-cost.svg");
   const std::string data = read(out / "accuracy-cost.dat");
