@@ -4,7 +4,6 @@
 // SIGINT make a run write a checkpoint and stop ("interrupted"); a rerun resumes it.
 #include <fcntl.h>
 #include <sys/file.h>
-#include <sys/resource.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -22,14 +21,6 @@
 namespace campaign {
 
 namespace {
-
-// user + system time of this process and all its threads so far
-double process_cpu_seconds() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
-  return seconds(u.ru_utime) + seconds(u.ru_stime);
-}
 
 std::atomic<bool> g_stop{false};
 extern "C" void on_stop_signal(int) { g_stop.store(true); }
@@ -103,7 +94,7 @@ int run_worker(const WorkerOptions& o, const CliStreams& io) {
     outcome.error = e.what();
   }
   outcome.threads = o.threads;
-  outcome.cpu_seconds = process_cpu_seconds();
+  outcome.cpu_seconds = terra::process_cpu_seconds();  // the whole worker: bed, run and all
   write_outcome(outcome_path, outcome);  // first: the log line below may fail on a dead pipe
   log("tracking: " + outcome.tracking_message);
   log("outcome: " + outcome.status + (outcome.error.empty() ? "" : ": " + outcome.error));

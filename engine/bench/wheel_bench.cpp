@@ -12,7 +12,6 @@
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
-#include <fstream>
 #include <string>
 
 #include "process_memory.hpp"

@@ -129,14 +129,6 @@ dem::SceneDesc wheel_scene(const SoilBed& bed, const WheelSpec& wheel, const Whe
   return d;
 }
 
-// CPU seconds of this process, all threads (beside wall seconds: a loaded machine
-// stretches wall time, not CPU time).
-double process_cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
 // What the controllers want at time t: rest, a linear ramp, then hold.
 struct Targets {
   double speed, spin, slip;
@@ -149,6 +141,12 @@ Targets targets(const WheelTestParams& p, double radius, double t) {
 }
 
 }  // namespace
+
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 WheelTestResult run_wheel_test(const SoilBed& bed, const WheelSpec& wheel, const WheelTestParams& p,
                                int threads, const WheelTestOutputs& out) {

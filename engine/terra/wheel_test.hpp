@@ -131,6 +131,10 @@ struct WheelTestResult {
   std::string tracking_message;
 };
 
+// CPU seconds of this process so far, all threads (beside wall seconds: a loaded
+// machine stretches wall time, not CPU time).
+double process_cpu_seconds();
+
 // The averaging window [start, end] for a run of these parameters on this profile;
 // throws std::invalid_argument when a rough run is too short for min_periods.
 std::pair<double, double> averaging_window(const WheelTestParams& p, const TerrainProfile& profile);
