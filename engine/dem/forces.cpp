@@ -148,6 +148,7 @@ struct Kernel {
     const std::uint8_t* __restrict image = list.image.data();
     Vec3* __restrict shear = list.shear.data();
     for (int r = begin; r < end; ++r) {
+      if (offsets[r] == offsets[r + 1]) continue;  // a sphere with no partner after it (most held ones)
       const int i = list.row_particle[r];
       Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
       const int touching_before = tally.contacts;
@@ -233,13 +234,17 @@ struct Kernel {
     }
     PairList& spheres = nb.sphere_pairs;
     PairList& members = nb.member_pairs;
+    const int* active = nb.active_spheres.data();
+    const int active_count = static_cast<int>(nb.active_spheres.size());
 #pragma omp parallel num_threads(threads)
     {
       const int t = omp_get_thread_num();
       const int nt = omp_get_num_threads();
-      // clear: gravity on free spheres, zero elsewhere; members of the member rows
+      // clear: gravity on free spheres, zero elsewhere; members of the member rows. Only
+      // the active spheres: the others take no force until the next build (neighbors.hpp)
 #pragma omp for schedule(static)
-      for (int i = 0; i < n; ++i) {
+      for (int k = 0; k < active_count; ++k) {
+        const int i = active[k];
         st.force[i] = sc.mass[i] * sc.gravity;
         st.torque[i].setZero();
       }
@@ -251,10 +256,13 @@ struct Kernel {
       Vec3* buf_f = st.force.data();
       Vec3* buf_t = st.torque.data();
       if (t > 0) {
+        // zero at first, and the fold below zeroes what it takes
         auto& bf = work.thread_force[t - 1];
         auto& bt = work.thread_torque[t - 1];
-        bf.assign(n, Vec3::Zero());
-        bt.assign(n, Vec3::Zero());
+        if (static_cast<int>(bf.size()) != n) {
+          bf.assign(n, Vec3::Zero());
+          bt.assign(n, Vec3::Zero());
+        }
         buf_f = bf.data();
         buf_t = bt.data();
       }
@@ -273,14 +281,19 @@ struct Kernel {
       rows(sc, cv, members, advance, buf_f, buf_t, st.force.data(), st.torque.data(), b, e, local);
       tallies[t] = std::move(local);
 #pragma omp barrier
-      // fold the other threads' buffers into the state, in thread order
+      // fold the other threads' buffers into the state, in thread order (partners of
+      // listed pairs are all active spheres)
       if (nt > 1) {
 #pragma omp for schedule(static)
-        for (int i = 0; i < n; ++i)
+        for (int a = 0; a < active_count; ++a) {
+          const int i = active[a];
           for (int k = 0; k < nt - 1; ++k) {
             st.force[i] += work.thread_force[k][i];
             st.torque[i] += work.thread_torque[k][i];
+            work.thread_force[k][i].setZero();
+            work.thread_torque[k][i].setZero();
           }
+        }
       }
     }
     if (!sc.walls.empty()) {

@@ -6,16 +6,17 @@
 
 namespace dem {
 
-DriftSummary kick_and_drift_spheres(const Scene& sc, State& st, const std::vector<Vec3>& reference,
-                                    int threads) {
-  const int n = sc.sphere_count;
+DriftSummary kick_and_drift_spheres(const Scene& sc, State& st, const std::vector<int>& spheres,
+                                    const std::vector<Vec3>& reference, int threads) {
+  const int n = static_cast<int>(spheres.size());
   const double dt = sc.numerics.dt, half_dt = 0.5 * dt;
   std::vector<DriftSummary> parts(threads);
 #pragma omp parallel num_threads(threads)
   {
     DriftSummary local;
 #pragma omp for schedule(static)
-    for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < n; ++k) {
+      const int i = spheres[k];
       if (sc.frozen[i]) continue;
       st.velocity[i] += (half_dt * sc.inv_mass[i]) * st.force[i];
       st.spin[i] += (half_dt * sc.inv_inertia[i]) * st.torque[i];
@@ -37,11 +38,12 @@ DriftSummary kick_and_drift_spheres(const Scene& sc, State& st, const std::vecto
   return total;
 }
 
-void kick_spheres(const Scene& sc, State& st, int threads) {
-  const int n = sc.sphere_count;
+void kick_spheres(const Scene& sc, State& st, const std::vector<int>& spheres, int threads) {
+  const int n = static_cast<int>(spheres.size());
   const double half_dt = 0.5 * sc.numerics.dt;
 #pragma omp parallel for schedule(static) num_threads(threads)
-  for (int i = 0; i < n; ++i) {
+  for (int k = 0; k < n; ++k) {
+    const int i = spheres[k];
     if (sc.frozen[i]) continue;  // as in the first half kick: a frozen sphere keeps v = 0
     st.velocity[i] += (half_dt * sc.inv_mass[i]) * st.force[i];
     st.spin[i] += (half_dt * sc.inv_inertia[i]) * st.torque[i];

@@ -14,12 +14,13 @@ struct DriftSummary {
   Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);  // position bounds
 };
 
-// v += dt/2 f/m, w += dt/2 t/I, x += dt v (free spheres only).
-DriftSummary kick_and_drift_spheres(const Scene& scene, State& state,
+// v += dt/2 f/m, w += dt/2 t/I, x += dt v, for the free ones among `spheres` (the
+// neighbour search's active spheres: every sphere that can move is among them).
+DriftSummary kick_and_drift_spheres(const Scene& scene, State& state, const std::vector<int>& spheres,
                                     const std::vector<Vec3>& reference, int threads);
 
-// v += dt/2 f/m, w += dt/2 t/I (free spheres only).
-void kick_spheres(const Scene& scene, State& state, int threads);
+// v += dt/2 f/m, w += dt/2 t/I, for the free ones among `spheres`.
+void kick_spheres(const Scene& scene, State& state, const std::vector<int>& spheres, int threads);
 
 // Moves servoed and prescribed walls over dt.
 void move_walls(const Scene& scene, State& state, double dt);

@@ -40,6 +40,27 @@ void build_rows(int rows, int threads, PairList& list, Fill&& fill) {
   list.shear.assign(list.partner.size(), Vec3::Zero());
 }
 
+// Adds the pairs (held i, awake j) found by the awake spheres' searches to the rows of
+// the held ones, which were left empty; rows keep their partners ascending.
+void insert_held_rows(std::vector<std::vector<std::pair<int, int>>>& found, PairList& list) {
+  std::vector<std::pair<int, int>> held;
+  for (auto& f : found) held.insert(held.end(), f.begin(), f.end());
+  if (held.empty()) return;
+  std::sort(held.begin(), held.end());
+  const int rows = list.rows();
+  std::vector<int> offsets(rows + 1, 0), partner;
+  partner.reserve(list.partner.size() + held.size());
+  size_t h = 0;
+  for (int r = 0; r < rows; ++r) {
+    partner.insert(partner.end(), list.partner.begin() + list.offsets[r], list.partner.begin() + list.offsets[r + 1]);
+    for (; h < held.size() && held[h].first == list.row_particle[r]; ++h) partner.push_back(held[h].second);
+    offsets[r + 1] = static_cast<int>(partner.size());
+  }
+  list.offsets = std::move(offsets);
+  list.partner = std::move(partner);
+  list.shear.assign(list.partner.size(), Vec3::Zero());
+}
+
 // Copies the history of every pair present in both lists (rows and partners ascending).
 void carry_history(const PairList& old, PairList& fresh) {
   int ro = 0;
@@ -265,23 +286,33 @@ void NeighborSearch::build(const Scene& scene, State& state, int threads) {
       }
   bin_spheres(scene, state);
 
-  // sphere-sphere pairs, j > i, never two frozen spheres
+  // sphere-sphere pairs, j > i, never two held (frozen or asleep) spheres. Held spheres
+  // do not search: their rows are filled from the searches of their awake partners, so a
+  // bed mostly held costs what its awake part does (the reach is summed in the same order
+  // as a held row's own search would, so the pairs are the same to the last bit)
   PairList spheres;
   spheres.row_particle.resize(n);
   for (int i = 0; i < n; ++i) spheres.row_particle[i] = i;
   const Vec3* __restrict pos = state.position.data();
   const double* __restrict radius = scene.radius.data();
+  std::vector<std::vector<std::pair<int, int>>> held_rows(threads);  // (held i, awake j > i)
   build_rows(n, threads, spheres, [&](int i, std::vector<int>& out) {
+    if (scene.frozen[i]) return;
     const Vec3 xi = pos[i];
     const double ri_skin = radius[i] + skin;
-    const bool frozen_i = scene.frozen[i] != 0;
+    std::vector<std::pair<int, int>>& held = held_rows[omp_get_thread_num()];
     // captures by value: loads through a captured reference could alias out's storage
-    for_each_sphere_near(xi, [=, &out, &w = wrap](const Binned& b) {
-      if (b.index <= i || (frozen_i && b.frozen)) return;
-      const double reach = ri_skin + b.radius;
-      if (w.distance_sq(xi, b.position) < reach * reach) out.push_back(b.index);
+    for_each_sphere_near(xi, [=, &out, &held, &w = wrap](const Binned& b) {
+      if (b.index > i) {
+        const double reach = ri_skin + b.radius;
+        if (w.distance_sq(xi, b.position) < reach * reach) out.push_back(b.index);
+      } else if (b.index < i && b.frozen) {
+        const double reach = (b.radius + skin) + radius[i];
+        if (w.distance_sq(b.position, xi) < reach * reach) held.emplace_back(b.index, i);
+      }
     });
   });
+  insert_held_rows(held_rows, spheres);
   carry_history(sphere_pairs, spheres);
   assign_images(spheres, state, wrap);
   sphere_pairs = std::move(spheres);
@@ -307,6 +338,7 @@ void NeighborSearch::build(const Scene& scene, State& state, int threads) {
   assign_images(member_list, state, wrap);
   member_pairs = std::move(member_list);
   collect_active_members(scene);
+  collect_active_spheres(scene, state);
 
   // references for the next rebuild check
   reference_position.assign(state.position.begin(), state.position.begin() + n);
@@ -335,6 +367,26 @@ void NeighborSearch::collect_active_members(const Scene& scene) {
   for (int r = 0; r < member_pairs.rows(); ++r) {
     const int m = member_pairs.row_particle[r];
     active_members[scene.body[m]].push_back(m);
+  }
+}
+
+void NeighborSearch::collect_active_spheres(const Scene& scene, State& state) {
+  const int n = scene.sphere_count;
+  std::vector<unsigned char> active(n, 0);
+  for (int i = 0; i < n; ++i) active[i] = scene.frozen[i] == 0;
+  for (const PairList* list : {&sphere_pairs, &member_pairs}) {
+    for (int r = 0; r < list->rows(); ++r)
+      if (list->row_particle[r] < n && list->offsets[r + 1] > list->offsets[r]) active[list->row_particle[r]] = 1;
+    for (const int j : list->partner) active[j] = 1;
+  }
+  active_spheres.clear();
+  for (int i = 0; i < n; ++i) {
+    if (active[i]) {
+      active_spheres.push_back(i);
+    } else {  // held and unlisted: nothing acts on it until it is listed again
+      state.force[i].setZero();
+      state.torque[i].setZero();
+    }
   }
 }
 

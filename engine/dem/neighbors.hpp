@@ -93,6 +93,12 @@ class NeighborSearch {
   PairList member_pairs;
   std::vector<Vec3> reference_position;  // spheres, at the last build
   std::vector<std::vector<int>> active_members;  // per body, particle indices
+  // Spheres free and awake at the last build, and held ones with a listed pair: the only
+  // ones that move or take a force until the next build (a sphere wakes only with a
+  // rebuild), so integration and force clearing pass over these, not over a bed asleep.
+  std::vector<int> active_spheres;
+  // From the lists and scene.frozen; zeroes the force of the spheres left out.
+  void collect_active_spheres(const Scene& scene, State& state);
   PeriodicWrap wrap;
   std::int64_t builds = 0;
 

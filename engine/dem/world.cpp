@@ -57,7 +57,7 @@ StepStatus World::step() {
 
   // 1. first half kick and drift: spheres, bodies, walls
   const DriftSummary drift =
-      kick_and_drift_spheres(scene_, state_, neighbors_.reference_position, threads_);
+      kick_and_drift_spheres(scene_, state_, neighbors_.active_spheres, neighbors_.reference_position, threads_);
   for (size_t b = 0; b < scene_.bodies.size(); ++b) {
     kick_body(scene_, state_.bodies[b], static_cast<int>(b), half_dt);
     drift_body(scene_, state_.bodies[b], static_cast<int>(b), dt);
@@ -91,7 +91,7 @@ StepStatus World::step() {
   lap(times_.bodies);
 
   // 6. second half kick
-  kick_spheres(scene_, state_, threads_);
+  kick_spheres(scene_, state_, neighbors_.active_spheres, threads_);
   for (size_t b = 0; b < scene_.bodies.size(); ++b)
     kick_body(scene_, state_.bodies[b], static_cast<int>(b), half_dt);
   state_.step += 1;
@@ -213,6 +213,7 @@ void World::load_checkpoint(const Checkpoint& c) {
     if (f == kAsleep) f = 0;
   for (const int i : c.retired) retire(i);
   for (const int i : c.asleep) scene_.frozen[i] = kAsleep;
+  neighbors_.collect_active_spheres(scene_, state_);  // of the checkpoint's frozen and sleeping
   sleep_.still_time = c.still_time;
   sleep_.tally = c.sleep;
   state_ = st;  // after retire(), which zeroes velocities the checkpoint already has

@@ -114,3 +114,48 @@ TEST_CASE("only body members near spheres are active", "[engine][neighbors]") {
   CHECK(active.size() <= 2);
   CHECK(world.scene().source_index[active.front()] == 0);
 }
+
+TEST_CASE("the sphere list holds every pair within reach once, and none of two held spheres",
+          "[engine][neighbors]") {
+  // held spheres (frozen here, asleep alike) do not search: their rows come from their
+  // awake partners' searches, and must be exactly what a search of their own would give
+  dem::SceneDesc d = fixtures::soil_scene(fixtures::elastic_law(), 1e-6);
+  d.domain = {Vec3(0, 0, 0), Vec3(0.03, 0.03, 0.03)};
+  d.periodic = {true, false, false};
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> at(0.002, 0.028), size(0.6e-3, 1.2e-3);
+  std::bernoulli_distribution held(0.4);
+  for (int k = 0; k < 900; ++k)
+    d.spheres.push_back({Vec3(at(rng), at(rng), at(rng)), Vec3::Zero(), Vec3::Zero(), size(rng), 0, held(rng)});
+  const dem::World world(d, 2);
+  const dem::Scene& sc = world.scene();
+  const dem::NeighborSearch& nb = world.neighbors();
+  const int n = sc.sphere_count;
+  std::vector<std::pair<int, int>> listed, expected;
+  const dem::PairList& list = nb.sphere_pairs;
+  REQUIRE(list.rows() == n);
+  for (int r = 0; r < list.rows(); ++r)
+    for (int k = list.offsets[r]; k < list.offsets[r + 1]; ++k) {
+      CHECK(list.partner[k] > list.row_particle[r]);
+      if (k > list.offsets[r]) CHECK(list.partner[k] > list.partner[k - 1]);
+      listed.emplace_back(list.row_particle[r], list.partner[k]);
+    }
+  std::vector<bool> paired(n, false);
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      if (sc.frozen[i] && sc.frozen[j]) continue;
+      const double reach = sc.radius[i] + sc.numerics.skin + sc.radius[j];
+      if (nb.wrap.distance_sq(world.state().position[i], world.state().position[j]) < reach * reach) {
+        expected.emplace_back(i, j);
+        paired[i] = paired[j] = true;
+      }
+    }
+  REQUIRE(expected.size() > 500);  // enough pairs, many with a held sphere first
+  CHECK(listed == expected);
+  // the active spheres: every free one, and the held ones with a pair
+  std::vector<int> active;
+  for (int i = 0; i < n; ++i)
+    if (!sc.frozen[i] || paired[i]) active.push_back(i);
+  CHECK(nb.active_spheres == active);
+  CHECK(active.size() < static_cast<size_t>(n));
+}
