@@ -29,8 +29,8 @@ constexpr std::array<std::string_view, 21> kDriveKeys{
     "min_periods", "dt", "dt_fraction", "target_pull_error", "target_torque_error", "early_stop_check",
     "sample_interval", "slip_tolerance", "speed_tolerance", "report_times",
     "force_gain", "torque_gain"};
-constexpr std::array<std::string_view, 6> kSleepKeys{"enabled",       "still_speed", "still_time",
-                                                     "wake_distance", "wake_speed",  "check_interval"};
+constexpr std::array<std::string_view, 7> kSleepKeys{"enabled",       "still_speed", "still_time",   "wake_distance",
+                                                     "wake_speed",    "check_interval", "settled_start"};
 constexpr std::array<std::string_view, 2> kOutputKeys{"series", "snapshot_interval"};
 
 terra::Experiment experiment_from(const YamlNode& node) {
@@ -201,6 +201,7 @@ void read_sleep(const YamlNode& sleep, SceneFile& s) {
   z.wake_distance = quantity_or(sleep, "wake_distance", D::kLength, 0.0);
   z.wake_speed = quantity_or(sleep, "wake_speed", D::kSpeed, 0.0);
   z.check_interval = quantity_or(sleep, "check_interval", D::kTime, 0.0);
+  z.settled_start = sleep.optional<bool>("settled_start", true);  // a drive starts on a settled bed
   const std::pair<std::string_view, double> values[] = {{"still_speed", z.still_speed},
                                                         {"still_time", z.still_time},
                                                         {"wake_distance", z.wake_distance},
@@ -315,7 +316,8 @@ std::vector<std::pair<std::string, std::string>> physics_fields(const SceneFile&
                                  {"sleep.still_time", exact(z.still_time)},
                                  {"sleep.wake_distance", exact(z.wake_distance)},
                                  {"sleep.wake_speed", exact(z.wake_speed)},
-                                 {"sleep.check_interval", exact(z.check_interval)}});
+                                 {"sleep.check_interval", exact(z.check_interval)},
+                                 {"sleep.settled_start", z.settled_start ? "true" : "false"}});
   return fields;
 }
 

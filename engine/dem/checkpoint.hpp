@@ -55,6 +55,7 @@ struct Checkpoint {
   // sleeping soil (Numerics::sleeping): empty and zero when it is off
   std::vector<int> asleep;         // sleeping spheres, ascending
   std::vector<double> still_time;  // per sphere: how long it has been still, s
+  std::vector<Vec3> still_anchor;  // per sphere: where its still clock started
   SleepTally sleep;
 
   ContactSummary contacts;  // of the last force evaluation (World::last_contacts())

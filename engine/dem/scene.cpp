@@ -68,7 +68,7 @@ void resolve_sleeping(Scene& sc) {
     throw SceneError("sleeping without gravity or free spheres needs still_speed and still_time");
   if (s.still_speed <= 0) s.still_speed = 0.01 * std::sqrt(g * d);
   if (s.still_time <= 0) s.still_time = 2.0 * std::sqrt(2.0 * d / g);
-  if (s.wake_distance <= 0) s.wake_distance = 2.0 * d;
+  if (s.wake_distance <= 0) s.wake_distance = 4.0 * d;
   if (s.wake_speed <= 0) s.wake_speed = 5.0 * s.still_speed;
   if (s.check_interval <= 0) s.check_interval = sc.max_free_radius / 1.0;
 }

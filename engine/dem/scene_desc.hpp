@@ -71,7 +71,7 @@ struct EffectOverrides {
   bool allow_rolling = true;
 };
 
-// Sleeping soil (DESIGN.md, issue #6): a free sphere that has been still for a while,
+// Sleeping soil (DESIGN.md, issue #6): a free sphere that has stayed in place for a while
 // far from every moving body, is held where it is: not integrated, and its pairs with
 // other held (sleeping or frozen) spheres are not listed, so it costs almost nothing.
 // Towards awake spheres it acts as a frozen sphere of its own mass (it pushes back, its
@@ -84,13 +84,19 @@ struct EffectOverrides {
 struct Sleeping {
   bool enabled = false;  // off: the step loop is exactly the one without this struct
   // 0.01 sqrt(g d) (4 mm/s for d = 16 mm): a grain this slow has a kinetic energy of
-  // 5e-5 m g d, the scale below which a bed counts as settled (terra/settle.hpp)
-  double still_speed = 0.0;  // m/s; |v| and |w| R both below it count as still
+  // 5e-5 m g d, the scale below which a bed counts as settled (terra/settle.hpp).
+  // Still: within still_speed * still_time of where the still clock started (a mean
+  // speed below still_speed, however it jitters: a caged grain rattling in place is
+  // still). Not the spin: under eq. 6's rolling torque a grain at rest chatters in spin
+  double still_speed = 0.0;  // m/s
   // 2 sqrt(2 d / g) (0.11 s for 16 mm): twice the time gravity takes to move an
   // unsupported grain a diameter, so a still grain is a supported one
   double still_time = 0.0;  // s
-  // 2 d from a moving body's active members: the grains a wheel pushes within a few
-  // checks, and the layers it rests on, are always awake
+  // 4 d from a moving body's active members: the grains a wheel pushes within a few
+  // checks, and the layers its load reaches, are always awake. At 2 d the benchmark's
+  // torque came out 0.17 N m (9 %, 0.8 SE) below sleeping off, at 4 d 0.01 N m, for 28 %
+  // more time (results/sleeping_soil.md). The load spreads over the contact's width, not
+  // a number of grains: at much smaller grains this distance may need setting
   double wake_distance = 0.0;  // m
   // 5 still_speed: well above the sleeping threshold, so grains jostling at rest wake no
   // one (at 2 still_speed the benchmark bed woke about as often as it slept)
@@ -99,6 +105,11 @@ struct Sleeping {
   // decisions. A wake rebuilds the lists, O(N): at a quarter of this the benchmark's
   // 0.75 m bed rebuilt at almost every check and cost more asleep than awake
   double check_interval = 0.0;  // s between sleep/wake decisions (rounded to whole steps)
+  // The scene starts from settled soil (a bed from the soil-bed procedure): every free
+  // sphere slower than still_speed counts as still for still_time already, so those away
+  // from moving bodies sleep at the first check instead of after still_time awake (on the
+  // 2.5 m benchmark bed those first 0.11 s cost a fifth of the run)
+  bool settled_start = false;
 };
 
 struct Numerics {

@@ -6,9 +6,12 @@ namespace dem {
 
 namespace {
 
-double grain_speed(const Scene& sc, const State& st, int i) {
-  return std::max(st.velocity[i].norm(), st.spin[i].norm() * sc.radius[i]);
-}
+// The speed of an awake grain that wakes the sleepers it touches: translation only. Under
+// the constant-directional-torque rolling law (PAPER.md eq. 6) the torque flips with the
+// spin, so a grain at rest chatters in spin by about mu_r R F_n dt / I every step (a few
+// mm/s at the rim in the benchmark bed) while it goes nowhere; counting the spin (as the
+// still test once did) kept a third of a settled bed awake.
+double grain_speed(const State& st, int i) { return st.velocity[i].norm(); }
 
 // The box around a moving body's active members (those near soil), grown by the wake
 // distance. Members become active at a rebuild when a sphere, asleep or not, is within the
@@ -24,6 +27,10 @@ SleepChange update_sleep(Scene& sc, State& st, const NeighborSearch& nb, SleepBo
   const Sleeping& cfg = sc.numerics.sleeping;
   const int n = sc.sphere_count;
   book.still_time.resize(n, 0.0);
+  if (book.anchor.size() != static_cast<size_t>(n)) book.anchor.assign(st.position.begin(), st.position.begin() + n);
+  // a mean speed below still_speed over still_time; by displacement, not by the speed
+  // at the check, so a caged grain rattling in place counts as still
+  const double still_distance = cfg.still_speed * cfg.still_time;
   std::vector<Reach> reaches;
   for (size_t b = 0; b < sc.bodies.size(); ++b) {
     const BodyState& bs = st.bodies[b];
@@ -47,6 +54,7 @@ SleepChange update_sleep(Scene& sc, State& st, const NeighborSearch& nb, SleepBo
   const auto wake = [&](int i) {
     sc.frozen[i] = 0;
     book.still_time[i] = 0.0;
+    book.anchor[i] = st.position[i];
     ++book.tally.woke;
     ++change.woke;
   };
@@ -61,7 +69,7 @@ SleepChange update_sleep(Scene& sc, State& st, const NeighborSearch& nb, SleepBo
       const unsigned char fi = sc.frozen[i], fj = sc.frozen[j];
       if (!((fi == kAsleep && fj == 0) || (fi == 0 && fj == kAsleep))) continue;
       const int awake = fi == 0 ? i : j, sleeper = fi == 0 ? j : i;
-      if (grain_speed(sc, st, awake) <= cfg.wake_speed) continue;
+      if (grain_speed(st, awake) <= cfg.wake_speed) continue;
       const Vec3 dx = st.position[i] - st.position[j] + nb.wrap.image_shift[list.image[k]];
       const double reach = sc.radius[i] + sc.radius[j];
       if (dx.squaredNorm() < reach * reach) wake(sleeper);
@@ -82,8 +90,12 @@ SleepChange update_sleep(Scene& sc, State& st, const NeighborSearch& nb, SleepBo
   int awake = 0, asleep = 0;
   for (int i = 0; i < n; ++i) {
     if (sc.frozen[i] == kFrozen) continue;
-    const bool still = sc.frozen[i] == 0 && grain_speed(sc, st, i) < cfg.still_speed && !near_moving_body(i, margin);
-    if (sc.frozen[i] == 0) book.still_time[i] = still ? book.still_time[i] + interval : 0.0;
+    const bool in_place = (st.position[i] - book.anchor[i]).squaredNorm() <= still_distance * still_distance;
+    const bool still = sc.frozen[i] == 0 && in_place && !near_moving_body(i, margin);
+    if (sc.frozen[i] == 0) {
+      book.still_time[i] = still ? book.still_time[i] + interval : 0.0;
+      if (!in_place) book.anchor[i] = st.position[i];
+    }
     if (still && book.still_time[i] >= cfg.still_time) {
       sc.frozen[i] = kAsleep;
       book.still_time[i] = 0.0;

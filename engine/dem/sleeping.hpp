@@ -17,6 +17,7 @@ constexpr unsigned char kAsleep = 2;
 // What the decisions carry from one check to the next.
 struct SleepBook {
   std::vector<double> still_time;  // per sphere: how long it has been still, s (asleep: 0)
+  std::vector<Vec3> anchor;        // per sphere: where it was when its still clock started
   SleepTally tally;
 };
 
@@ -26,7 +27,8 @@ struct SleepChange {
 
 // One round of decisions, `interval` seconds after the last: wakes sleepers near a moving
 // body or touched by a fast awake neighbour, puts to sleep awake spheres still for
-// still_time and away from moving bodies. O(spheres + listed sphere pairs), made every
+// still_time and away from moving bodies. Still means within still_speed * still_time of
+// the anchor: a grain whose mean speed stays below still_speed, however it jitters. O(spheres + listed sphere pairs), made every
 // Sleeping::check_interval. A sphere that woke must be listed against its held neighbours
 // before the next force evaluation (World rebuilds at once); one that fell asleep may stay
 // listed a while (it only costs its pairs).

@@ -24,7 +24,13 @@ void World::setup() {
   const Sleeping& sleeping = scene_.numerics.sleeping;
   if (sleeping.enabled)
     sleep_every_ = std::max<std::int64_t>(1, std::llround(sleeping.check_interval / scene_.numerics.dt));
-  if (sleeping.enabled) sleep_.still_time.assign(scene_.sphere_count, 0.0);
+  if (sleeping.enabled) {
+    // a settled start: every free sphere slower than still_speed has been still for still_time
+    sleep_.still_time.assign(scene_.sphere_count, 0.0);
+    sleep_.anchor.assign(state_.position.begin(), state_.position.begin() + scene_.sphere_count);
+    for (int i = 0; i < scene_.sphere_count && sleeping.settled_start; ++i)
+      if (state_.velocity[i].norm() < sleeping.still_speed) sleep_.still_time[i] = sleeping.still_time;
+  }
   // forces before the first step, without advancing the history (LIGGGHTS setup)
   neighbors_.init(scene_);
   neighbors_.build(scene_, state_, threads_);
@@ -155,6 +161,7 @@ Checkpoint World::save_checkpoint() const {
   for (int i = 0; i < scene_.sphere_count; ++i)
     if (scene_.frozen[i] == kAsleep) c.asleep.push_back(i);
   c.still_time = sleep_.still_time;
+  c.still_anchor = sleep_.anchor;
   c.sleep = sleep_.tally;
   c.contacts = contacts_;
   return c;
@@ -179,8 +186,9 @@ void World::load_checkpoint(const Checkpoint& c) {
     throw SceneError("checkpoint does not fit the scene: " + count(c.wall_shear.size()) +
                      " wall histories and " + count(c.contacts.body_contacts.size()) + " body contact counts for " +
                      count(wall_shear) + " and " + count(scene_.bodies.size()));
-  if (!c.still_time.empty() && c.still_time.size() != n)
-    throw SceneError("checkpoint has " + count(c.still_time.size()) + " still times for " + count(n) + " spheres");
+  if ((!c.still_time.empty() && c.still_time.size() != n) || c.still_anchor.size() != c.still_time.size())
+    throw SceneError("checkpoint has " + count(c.still_time.size()) + " still times and " +
+                     count(c.still_anchor.size()) + " still anchors for " + count(n) + " spheres");
   // the retired set: revive this World's (latest first) and wake its sleepers, then
   // retire the checkpoint's and put its sleepers to sleep
   std::vector<unsigned char> revived_frozen(scene_.frozen);
@@ -215,6 +223,7 @@ void World::load_checkpoint(const Checkpoint& c) {
   for (const int i : c.asleep) scene_.frozen[i] = kAsleep;
   neighbors_.collect_active_spheres(scene_, state_);  // of the checkpoint's frozen and sleeping
   sleep_.still_time = c.still_time;
+  sleep_.anchor = c.still_anchor;
   sleep_.tally = c.sleep;
   state_ = st;  // after retire(), which zeroes velocities the checkpoint already has
   work_.wall_shear = c.wall_shear;
@@ -269,6 +278,7 @@ std::uint64_t World::state_hash() const {
   if (sleep_every_ > 0) {  // only then, so that hashes without sleeping stay as they were
     f.bytes(scene_.frozen.data(), scene_.frozen.size());
     f.bytes(sleep_.still_time.data(), sleep_.still_time.size() * sizeof(double));
+    f.vecs(sleep_.anchor);
   }
   f.bytes(&state_.step, sizeof(state_.step));
   return f.h;

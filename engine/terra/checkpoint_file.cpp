@@ -185,6 +185,7 @@ void write_checkpoint(const std::filesystem::path& path, const dem::Checkpoint& 
     if (!c.still_time.empty()) {  // sleeping soil: only then, so files without it stay as they were
       f.write("/sleep/asleep", c.asleep);
       f.write("/sleep/still_time", c.still_time);
+      write_vectors(f, "/sleep/still_anchor", c.still_anchor);
       f.write("/sleep/tally", std::vector<double>{static_cast<double>(c.sleep.fell_asleep),
                                                   static_cast<double>(c.sleep.woke),
                                                   static_cast<double>(c.sleep.checks), c.sleep.awake_fraction_sum});
@@ -262,6 +263,7 @@ LoadedCheckpoint read_checkpoint(const std::filesystem::path& path, const std::s
   if (f.has("/sleep")) {
     c.asleep = in.values<std::int32_t>("/sleep/asleep", std::nullopt);
     c.still_time = in.values<double>("/sleep/still_time", std::nullopt);
+    c.still_anchor = in.vectors("/sleep/still_anchor", c.still_time.size());
     const std::vector<double> tally = in.values<double>("/sleep/tally", 4);
     c.sleep = {static_cast<std::int64_t>(tally[0]), static_cast<std::int64_t>(tally[1]),
                static_cast<std::int64_t>(tally[2]), tally[3]};

@@ -122,6 +122,13 @@ TEST_CASE("run ids hash the physics fields and survive a resolved round trip", "
     CHECK(s_on.drive.sleeping.enabled);
     CHECK_THAT(campaign::run_key_text(s_on), Contains("sleep.enabled=true"));
     CHECK(study_on.runs.at(0).id != base.runs.at(0).id);
+    // a drive starts on a settled bed unless told otherwise, and that is part of the id
+    CHECK(s_on.drive.sleeping.settled_start);
+    CHECK_THAT(campaign::run_key_text(s_on), Contains("sleep.settled_start=true"));
+    const campaign::Study unsettled = load_study(
+        write_file("unsettled.yaml", std::string(kBase) + "  sleep: {enabled: true, settled_start: false}\n"));
+    CHECK(!unsettled.runs.at(0).scene.drive.sleeping.settled_start);
+    CHECK(unsettled.runs.at(0).id != study_on.runs.at(0).id);
     const campaign::SceneFile& s_on2 = study_on2.runs.at(0).scene;
     CHECK(s_on2.drive.sleeping.still_time == 0.2);
     CHECK(study_on2.runs.at(0).id != study_on.runs.at(0).id);

@@ -1,6 +1,7 @@
 // Sleeping soil (dem::Sleeping): a settled bed falls asleep where it lies, a body
-// moving into it wakes what it reaches, sleeping off is the step loop as it was, and
-// a checkpoint with sleepers resumes bit for bit.
+// moving into it wakes what it reaches, sleeping off is the step loop as it was, a
+// checkpoint with sleepers resumes bit for bit, still means going nowhere (not a low
+// speed at the check), and a settled start sleeps at once.
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <cmath>
@@ -162,4 +163,57 @@ TEST_CASE("a checkpoint with sleepers resumes bit for bit", "[engine][sleeping][
     dem::World other(desc, 1);
     CHECK_THROWS_AS(other.load_checkpoint(bad), dem::SceneError);
   }
+}
+
+namespace {
+
+// Five lone grains in free space (no gravity, nothing touches): still_speed 10 mm/s over
+// still_time 10 ms, so still means within 0.1 mm of where the still clock started.
+constexpr double kLoneDt = 1e-5;
+dem::SceneDesc lone_grains(bool settled_start) {
+  dem::SceneDesc d = fixtures::soil_scene(fixtures::elastic_law(), kLoneDt);
+  for (int k = 0; k < 5; ++k)
+    d.spheres.push_back({Vec3(-0.08 + 0.04 * k, 0, 0), Vec3::Zero(), Vec3::Zero(), 2e-3, 0, false});
+  d.spheres[1].velocity = Vec3(0.02, 0, 0);   // creeps at twice the still speed
+  d.spheres[2].velocity = Vec3(0.005, 0, 0);  // creeps at half of it
+  d.spheres[3].spin = Vec3(0, 0, 100.0);      // spins in place at 0.2 m/s on its rim
+  dem::Sleeping& s = d.numerics.sleeping;
+  s.enabled = true;
+  s.still_speed = 0.01;
+  s.still_time = 0.01;
+  s.check_interval = 1e-3;  // 100 steps
+  s.settled_start = settled_start;
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("a grain sleeps when it goes nowhere, however it jitters or spins, and not when it creeps",
+          "[engine][sleeping]") {
+  dem::World world(lone_grains(false), 1);
+  // grain 0 rattles: +-50 mm/s, five times the still speed, reversing every 1 ms
+  for (int block = 0; block < 40; ++block) {
+    if (world.scene().frozen[0] == 0) world.state().velocity[0] = Vec3((block % 2 ? -0.05 : 0.05), 0, 0);
+    REQUIRE(world.run(100).ok());
+  }  // 40 ms: four still times
+  const auto& frozen = world.scene().frozen;
+  CHECK(frozen[0] == dem::kAsleep);  // 0.05 mm back and forth: in place
+  CHECK(frozen[1] == 0);             // 0.8 mm in 40 ms
+  CHECK(frozen[2] == dem::kAsleep);  // 0.05 mm per still time
+  CHECK(frozen[3] == dem::kAsleep);  // spin is not motion
+  CHECK(frozen[4] == dem::kAsleep);
+  CHECK(world.state().velocity[2] == Vec3::Zero());
+  CHECK(world.state().spin[3] == Vec3::Zero());
+}
+
+TEST_CASE("a settled start puts the slow grains to sleep at the first check", "[engine][sleeping]") {
+  dem::World settled(lone_grains(true), 1), fresh(lone_grains(false), 1);
+  REQUIRE(settled.run(1).ok());
+  REQUIRE(fresh.run(1).ok());
+  // slower than still_speed: grains 0, 2 (5 mm/s), 3 and 4; grain 1 (20 mm/s) is not
+  CHECK(settled.asleep_count() == 4);
+  CHECK(settled.scene().frozen[1] == 0);
+  CHECK(fresh.asleep_count() == 0);
+  REQUIRE(fresh.run(1200).ok());  // 12 ms: past still_time, the same four sleep
+  CHECK(fresh.asleep_count() == 4);
 }
