@@ -74,6 +74,12 @@ int run_one(const RunOneOptions& o, const CliStreams& io) {
              "per simulated second); gains k_v {:.4g} N s/m, k_w {:.4g} N m s\n",
              r.simulated_time, r.wall_seconds, r.wall_seconds / sim, r.cpu_seconds, r.cpu_seconds / sim,
              r.gains.force_per_speed_error, r.gains.torque_per_spin_error);
+  const dem::StageTimes& st = r.stage_seconds;
+  const auto share = [&st](double stage) { return 100.0 * stage / std::max(st.total(), 1e-12); };
+  fmt::print(io.out, "stages: forces {:.0f} %, neighbours {:.0f} %, integrate {:.0f} %, members {:.0f} %, bodies {:.0f} %, "
+             "guards {:.0f} % of {:.1f} s\n",
+             share(st.forces), share(st.neighbors), share(st.integrate), share(st.members), share(st.bodies),
+             share(st.guards), st.total());
   if (r.sleep.checks > 0)
     fmt::print(io.out, "sleeping: mean awake fraction {:.4f} over {} checks; {} fell asleep, {} woke\n",
                r.sleep.mean_awake_fraction(), r.sleep.checks, r.sleep.fell_asleep, r.sleep.woke);
