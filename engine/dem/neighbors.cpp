@@ -201,6 +201,8 @@ void NeighborSearch::bin_spheres(const Scene& scene, const State& state) {
     hi = hi.cwiseMax(state.position[i]);
   }
   if (n == 0) lo = hi = scene.domain.lo;
+  sphere_lo_ = lo;
+  sphere_hi_ = hi;
   std::int64_t total = 1;
   for (int a = 0; a < 3; ++a) {
     double start = lo[a] - cutoff_cell_, extent = hi[a] - lo[a] + 2.0 * cutoff_cell_;
@@ -327,6 +329,10 @@ void NeighborSearch::build(const Scene& scene, State& state, int threads) {
   build_rows(members, threads, member_list, [&](int row, std::vector<int>& out) {
     const int m = first_member + row;
     const Vec3 xm = pos[m];
+    // a member beyond the spheres' bounds by more than any reach (most of a wheel above
+    // the bed) has no partner: skip its search
+    for (int a = 0; a < 3; ++a)
+      if (!wrap.periodic[a] && (xm[a] < sphere_lo_[a] - cutoff_cell_ || xm[a] > sphere_hi_[a] + cutoff_cell_)) return;
     const double rm_skin = radius[m] + skin;
     for_each_sphere_near(xm, [=, &out, &w = wrap](const Binned& b) {
       const double reach = rm_skin + b.radius;

@@ -122,7 +122,8 @@ class NeighborSearch {
     int frozen;
   };
   std::vector<Binned> binned_;
-  double cutoff_cell_ = 0.0;
+  double cutoff_cell_ = 0.0;  // at least the largest reach of any pair
+  Vec3 sphere_lo_ = Vec3::Zero(), sphere_hi_ = Vec3::Zero();  // the spheres' bounds at the build
 
   void collect_active_members(const Scene& scene);  // from the member rows
   void bin_spheres(const Scene& scene, const State& state);
