@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sleeping-soil benchmark (results/sleeping_soil.md): the rough drive of
-# studies/scenes/sleeping/ at bed lengths 0.75, 1.5 and 2.5 m, sleeping off and on,
-# one thread each, one after another. Prints one row per run from the run logs.
+# studies/scenes/sleeping/ at bed lengths 0.75, 1.5 and 2.5 m, sleeping off and on (the
+# cost), then 6.7 s on the 2.5 m bed, off and on (the means, on a window three times as
+# long), one thread each, one after another. Prints one row per run from the run logs.
 #   scripts/sleeping_bench.sh [BIN] [WORK]         # runs what has no log yet, then the table
 #   SCENES="rough_0.75m_sleep_on" scripts/sleeping_bench.sh   # a subset
 # BIN defaults to build/release/campaign/campaign (copy it first if you rebuild meanwhile),
@@ -10,7 +11,8 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 bin=${1:-$here/build/release/campaign/campaign}
 work=${2:-$here/build/bench}
-scenes=${SCENES:-$(for l in 0.75 1.5 2.5; do for s in off on; do echo "rough_${l}m_sleep_$s"; done; done)}
+scenes=${SCENES:-$(for l in 0.75 1.5 2.5; do for s in off on; do echo "rough_${l}m_sleep_$s"; done; done
+                   echo rough_2.5m_long_sleep_off rough_2.5m_long_sleep_on)}
 mkdir -p "$work/logs"
 for name in $scenes; do
   log=$work/logs/$name.log
@@ -21,7 +23,7 @@ for name in $scenes; do
   echo "# $(date -Is) load: $(uptime)" >> "$log"
 done
 # the table: spheres, wall and CPU seconds per simulated second, awake fraction, means +- SE
-printf '%-22s %7s %8s %8s %7s %16s %16s %16s  %s\n' run soil wall/s cpu/s awake \
+printf '%-26s %7s %8s %8s %7s %16s %16s %16s  %s\n' run soil wall/s cpu/s awake \
   "drawbar_N" "torque_Nm" "sinkage_mm" "load (1-min avg, start end)"
 for name in $scenes; do
   log=$work/logs/$name.log
@@ -36,6 +38,6 @@ for name in $scenes; do
     $1 == "torque" { tq = sprintf("%7.3f +- %5.3f", $2, $3) }
     $1 == "sinkage" { sk = sprintf("%7.2f +- %5.2f", 1000 * $2, 1000 * $3) }
     END { if (awake == "") awake = "1"
-          printf "%-22s %7d %8.1f %8.1f %7.3f %16s %16s %16s %s\n", name, soil, w, c, awake, dp, tq, sk, load }
+          printf "%-26s %7d %8.1f %8.1f %7.3f %16s %16s %16s %s\n", name, soil, w, c, awake, dp, tq, sk, load }
   ' "$log"
 done
