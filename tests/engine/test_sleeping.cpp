@@ -132,7 +132,8 @@ TEST_CASE("sleeping off, or on with nothing ever still, steps exactly as before"
 
 TEST_CASE("a checkpoint with sleepers resumes bit for bit", "[engine][sleeping][checkpoint]") {
   const dem::SceneDesc desc = bed_scene(true);
-  dem::World straight(desc, 1);
+  const int threads = GENERATE(1, 2);  // two: the per-thread force buffers, zeroed by their fold
+  dem::World straight(desc, threads);
   REQUIRE(straight.run(kSettle).ok());
   straight.state().bodies[0].velocity = Vec3(0, 0, -0.3);
   REQUIRE(straight.run(200).ok());  // the bar moving, not yet touching
@@ -141,7 +142,7 @@ TEST_CASE("a checkpoint with sleepers resumes bit for bit", "[engine][sleeping][
   REQUIRE(straight.run(600).ok());  // it wakes grains after the checkpoint
   CHECK(straight.sleep_tally().woke > c.sleep.woke);
 
-  dem::World resumed(desc, 1);
+  dem::World resumed(desc, threads);
   resumed.load_checkpoint(c);
   CHECK(resumed.asleep_count() == static_cast<int>(c.asleep.size()));
   REQUIRE(resumed.run(600).ok());
