@@ -90,11 +90,14 @@ SleepChange update_sleep(Scene& sc, State& st, const NeighborSearch& nb, SleepBo
   int awake = 0, asleep = 0;
   for (int i = 0; i < n; ++i) {
     if (sc.frozen[i] == kFrozen) continue;
-    const bool in_place = (st.position[i] - book.anchor[i]).squaredNorm() <= still_distance * still_distance;
+    // shortest image: a rebuild wraps a grain that crossed a periodic face
+    const bool in_place = nb.wrap.distance_sq(st.position[i], book.anchor[i]) <= still_distance * still_distance;
     const bool still = sc.frozen[i] == 0 && in_place && !near_moving_body(i, margin);
-    if (sc.frozen[i] == 0) {
-      book.still_time[i] = still ? book.still_time[i] + interval : 0.0;
-      if (!in_place) book.anchor[i] = st.position[i];
+    if (sc.frozen[i] == 0 && !still) {  // the clock starts again, from here
+      book.still_time[i] = 0.0;
+      book.anchor[i] = st.position[i];
+    } else if (still) {
+      book.still_time[i] += interval;
     }
     if (still && book.still_time[i] >= cfg.still_time) {
       sc.frozen[i] = kAsleep;

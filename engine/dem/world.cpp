@@ -29,7 +29,8 @@ void World::setup() {
     sleep_.still_time.assign(scene_.sphere_count, 0.0);
     sleep_.anchor.assign(state_.position.begin(), state_.position.begin() + scene_.sphere_count);
     for (int i = 0; i < scene_.sphere_count && sleeping.settled_start; ++i)
-      if (state_.velocity[i].norm() < sleeping.still_speed) sleep_.still_time[i] = sleeping.still_time;
+      if (scene_.frozen[i] == 0 && state_.velocity[i].norm() < sleeping.still_speed)
+        sleep_.still_time[i] = sleeping.still_time;
   }
   // forces before the first step, without advancing the history (LIGGGHTS setup)
   neighbors_.init(scene_);
