@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <utility>
@@ -139,16 +140,17 @@ struct Kernel {
   }
 
   // Rows of a pair list: the row particle takes its force directly (one row, one
-  // thread), partners accumulate into the thread's own buffer.
+  // thread), partners accumulate into the thread's own buffer. `visit` lists the rows
+  // to evaluate (null: rows begin..end); positions begin..end index into it.
   static void rows(const Scene& sc, const ContactView& cv, PairList& list, bool advance,
-                   Vec3* buf_f, Vec3* buf_t, Vec3* row_f, Vec3* row_t, int begin, int end,
-                   Tally& tally) {
+                   Vec3* buf_f, Vec3* buf_t, Vec3* row_f, Vec3* row_t, const int* visit, int begin,
+                   int end, Tally& tally) {
     const int* __restrict partner = list.partner.data();
     const int* __restrict offsets = list.offsets.data();
     const std::uint8_t* __restrict image = list.image.data();
     Vec3* __restrict shear = list.shear.data();
-    for (int r = begin; r < end; ++r) {
-      if (offsets[r] == offsets[r + 1]) continue;  // a sphere with no partner after it (most held ones)
+    for (int v = begin; v < end; ++v) {
+      const int r = visit ? visit[v] : v;
       const int i = list.row_particle[r];
       Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
       const int touching_before = tally.contacts;
@@ -276,9 +278,14 @@ struct Kernel {
       Tally local = tallies[t];  // a thread-local copy: no false sharing in the loop
       const ContactView cv(sc, st, nb.wrap);
       block(spheres.rows(), b, e);
-      rows(sc, cv, spheres, advance, buf_f, buf_t, buf_f, buf_t, b, e, local);
+      // the same split of rows as over all of them, visiting only the rows with partners
+      // (a bed mostly held has mostly empty rows)
+      const std::vector<int>& busy = nb.busy_sphere_rows;
+      const int busy_b = static_cast<int>(std::lower_bound(busy.begin(), busy.end(), b) - busy.begin());
+      const int busy_e = static_cast<int>(std::lower_bound(busy.begin(), busy.end(), e) - busy.begin());
+      rows(sc, cv, spheres, advance, buf_f, buf_t, buf_f, buf_t, busy.data(), busy_b, busy_e, local);
       block(members.rows(), b, e);
-      rows(sc, cv, members, advance, buf_f, buf_t, st.force.data(), st.torque.data(), b, e, local);
+      rows(sc, cv, members, advance, buf_f, buf_t, st.force.data(), st.torque.data(), nullptr, b, e, local);
       tallies[t] = std::move(local);
 #pragma omp barrier
       // fold the other threads' buffers into the state, in thread order (partners of

@@ -385,6 +385,9 @@ void NeighborSearch::collect_active_spheres(const Scene& scene, State& state) {
       if (list->row_particle[r] < n && list->offsets[r + 1] > list->offsets[r]) active[list->row_particle[r]] = 1;
     for (const int j : list->partner) active[j] = 1;
   }
+  busy_sphere_rows.clear();
+  for (int r = 0; r < sphere_pairs.rows(); ++r)
+    if (sphere_pairs.offsets[r + 1] > sphere_pairs.offsets[r]) busy_sphere_rows.push_back(r);
   active_spheres.clear();
   for (int i = 0; i < n; ++i) {
     if (active[i]) {

@@ -97,7 +97,9 @@ class NeighborSearch {
   // ones that move or take a force until the next build (a sphere wakes only with a
   // rebuild), so integration and force clearing pass over these, not over a bed asleep.
   std::vector<int> active_spheres;
-  // From the lists and scene.frozen; zeroes the force of the spheres left out.
+  std::vector<int> busy_sphere_rows;  // rows of sphere_pairs with partners, ascending
+  // From the lists and scene.frozen (and the busy rows from the sphere list); zeroes the
+  // force of the spheres left out.
   void collect_active_spheres(const Scene& scene, State& state);
   PeriodicWrap wrap;
   std::int64_t builds = 0;
