@@ -380,14 +380,14 @@ void NeighborSearch::collect_active_spheres(const Scene& scene, State& state) {
   const int n = scene.sphere_count;
   std::vector<unsigned char> active(n, 0);
   for (int i = 0; i < n; ++i) active[i] = scene.frozen[i] == 0;
-  for (const PairList* list : {&sphere_pairs, &member_pairs}) {
-    for (int r = 0; r < list->rows(); ++r)
-      if (list->row_particle[r] < n && list->offsets[r + 1] > list->offsets[r]) active[list->row_particle[r]] = 1;
-    for (const int j : list->partner) active[j] = 1;
-  }
   busy_sphere_rows.clear();
   for (int r = 0; r < sphere_pairs.rows(); ++r)
-    if (sphere_pairs.offsets[r + 1] > sphere_pairs.offsets[r]) busy_sphere_rows.push_back(r);
+    if (sphere_pairs.offsets[r + 1] > sphere_pairs.offsets[r]) {
+      busy_sphere_rows.push_back(r);
+      active[sphere_pairs.row_particle[r]] = 1;
+    }
+  for (const PairList* list : {&sphere_pairs, &member_pairs})  // member rows are members, not spheres
+    for (const int j : list->partner) active[j] = 1;
   active_spheres.clear();
   for (int i = 0; i < n; ++i) {
     if (active[i]) {
