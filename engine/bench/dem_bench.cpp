@@ -125,6 +125,7 @@ int main(int argc, char** argv) {
   fmt::print("memory: {:.1f} MB resident for the scene, {:.0f} bytes per particle\n",
              bench::resident_megabytes() - rss_before,
              (bench::resident_megabytes() - rss_before) * 1048576.0 / particles);
+  fmt::print("state hash: {:016x}\n", w.state_hash());
   fmt::print("particle-steps/s: {:.4g}\n", rate);
   return 0;
 }

@@ -80,6 +80,7 @@ int main(int argc, char** argv) {
   // the peak is the run's when it exceeds the bed building's (it does from ~50,000 spheres)
   fmt::print("peak memory: {:.0f} MB ({:.0f} MB after building the bed), {:.0f} B per particle\n",
              bench::peak_resident_megabytes(), after_bed, bench::peak_resident_megabytes() * 1048576.0 / particles);
+  fmt::print("state hash: {:016x}\n", r.state_hash);
   fmt::print("soil-sphere-steps/s: {:.4g}\n", r.soil_particles * static_cast<double>(steps) / r.wall_seconds);
   return 0;
 }

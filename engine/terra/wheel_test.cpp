@@ -329,6 +329,7 @@ WheelTestResult run_wheel_test(const SoilBed& bed, const WheelSpec& wheel, const
   result.stage_seconds = world.stage_times();
   result.cpu_seconds = process_cpu_seconds() - cpu_start;
   result.sleep = world.sleep_tally();
+  result.state_hash = world.state_hash();
   result.completed = result.status.ok() && !result.interrupted;
   if (result.interrupted) return result;  // statistics of a part of the run would mislead
   if (result.completed && out.checkpoint) std::filesystem::remove(*out.checkpoint);

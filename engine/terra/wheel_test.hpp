@@ -121,6 +121,7 @@ struct WheelTestResult {
   dem::StageTimes stage_seconds;  // where this process's stepping went (World::stage_times)
   double cpu_seconds = 0.0;       // this process's CPU time over the same stepping (all threads)
   dem::SleepTally sleep;          // sleeping soil: how much slept (checks 0 when off)
+  std::uint64_t state_hash = 0;   // World::state_hash at the end: a rerun that should not change bits must match it
   double window_start = 0.0, window_end = 0.0;
   bool stopped_early = false;     // the targets were met before the planned end
   std::map<std::string, WindowStats> stats;  // drawbar_pull, torque, sinkage, slip, ...
