@@ -6,30 +6,28 @@
 //   dem::World resumed(desc, threads);  // same description, same thread count
 //   resumed.load_checkpoint(c);         // resumed.step() == world.step(), to the bit
 //
-// Besides the State it holds the neighbour lists exactly as they were: their pairs
-// carry the tangential history, and their order, periodic images and reference
+// Besides the State it holds the neighbour lists' topology exactly as it was: the
+// pairs' order (the State's histories follow it), periodic images and reference
 // positions decide how the next steps sum forces and when they rebuild (positions
 // wrap into a periodic box only at a rebuild, so the rebuild timing shows in the
-// last bits of a periodic run). Retired spheres are listed, since retiring one
-// changes the scene (it becomes frozen and massless), and so are sleeping ones.
+// last bits of a periodic run).
 // Bit-identity needs the same thread count on both sides, as any rerun does.
 #include <cstdint>
 #include <vector>
 
 #include "dem/contact_summary.hpp"
-#include "dem/sleep_tally.hpp"
 #include "dem/state.hpp"
 #include "dem/types.hpp"
 
 namespace dem {
 
-// One neighbour list, a pair per entry, in list order: rows ascending by particle,
-// partners ascending within a row (as NeighborSearch builds them).
+// One neighbour list's topology, a pair per entry, in list order: rows ascending by
+// particle, partners ascending within a row (as NeighborSearch builds them). The pairs'
+// histories are the State's (ContactHistory), in this order.
 struct CheckpointPairs {
   std::vector<int> particle;         // row particle i
   std::vector<int> partner;          // sphere j
   std::vector<std::uint8_t> image;   // periodic image code of j (13: none)
-  std::vector<Vec3> shear;           // tangential history (PAPER.md eq. 3)
 
   int size() const { return static_cast<int>(partner.size()); }
 };
@@ -38,25 +36,18 @@ struct Checkpoint {
   // the scene it came from, checked on load
   int sphere_count = 0;
 
-  State state;  // particles, bodies, walls (with the servo's filtered force), clock
+  // everything stepping changes: particles and what each does, the contact histories,
+  // sleeping soil's clocks, bodies, walls (with the servo's filtered force), clock
+  State state;
 
   CheckpointPairs sphere_pairs;  // particle < sphere_count; every sphere has a row
   CheckpointPairs member_pairs;  // particle is an active body member
-  std::vector<Vec3> wall_shear;  // [wall * sphere_count + i], empty without walls
 
   // when the lists were built: spheres' positions and bodies' poses then
   std::vector<Vec3> reference_position;
   std::vector<Vec3> body_reference_position;
   std::vector<Quat> body_reference_orientation;
   std::int64_t list_builds = 0;
-
-  std::vector<int> retired;  // spheres frozen after leaving the domain, in retirement order
-
-  // sleeping soil (Numerics::sleeping): empty and zero when it is off
-  std::vector<int> asleep;         // sleeping spheres, ascending
-  std::vector<double> still_time;  // per sphere: how long it has been still, s
-  std::vector<Vec3> still_anchor;  // per sphere: where its still clock started
-  SleepTally sleep;
 
   ContactSummary contacts;  // of the last force evaluation (World::last_contacts())
 };

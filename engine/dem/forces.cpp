@@ -55,7 +55,7 @@ struct ContactView {
   ContactView(const Scene& sc, const State& st, const PeriodicWrap& w)
       : position(st.position.data()), velocity(st.velocity.data()), spin(st.spin.data()),
         radius(sc.radius.data()), guard_radius(sc.guard_radius.data()), material(sc.material.data()),
-        contact_inv_mass(sc.contact_inv_mass.data()), pairs(sc.pairs.data()),
+        contact_inv_mass(st.contact_inv_mass.data()), pairs(sc.pairs.data()),
         image_shift(w.image_shift.data()), material_count(sc.material_count), dt(sc.numerics.dt) {}
 };
 
@@ -142,13 +142,13 @@ struct Kernel {
   // Rows of a pair list: the row particle takes its force directly (one row, one
   // thread), partners accumulate into the thread's own buffer. `visit` lists the rows
   // to evaluate (null: rows begin..end); positions begin..end index into it.
-  static void rows(const Scene& sc, const ContactView& cv, PairList& list, bool advance,
+  static void rows(const Scene& sc, const ContactView& cv, const PairList& list, std::vector<Vec3>& history, bool advance,
                    Vec3* buf_f, Vec3* buf_t, Vec3* row_f, Vec3* row_t, const int* visit, int begin,
                    int end, Tally& tally) {
     const int* __restrict partner = list.partner.data();
     const int* __restrict offsets = list.offsets.data();
     const std::uint8_t* __restrict image = list.image.data();
-    Vec3* __restrict shear = list.shear.data();
+    Vec3* __restrict shear = history.data();
     for (int v = begin; v < end; ++v) {
       const int r = visit ? visit[v] : v;
       const int i = list.row_particle[r];
@@ -186,7 +186,7 @@ struct Kernel {
         Tally local;  // thread-local: no false sharing in the loop
 #pragma omp for schedule(static)
         for (int i = 0; i < n; ++i) {
-          if (sc.frozen[i]) continue;
+          if (held(st.motion[i])) continue;
           Vec3& shear = wall_shear[w * n + i];
           const double h = (st.position[i] - ws.point).dot(wall.normal);
           const double radius = sc.radius[i];
@@ -198,7 +198,7 @@ struct Kernel {
           const Vec3& nrm = wall.normal;
           const double p = std::sqrt(radius * d);
           const PairCoefficients& c = sc.pairs[sc.material[i] * sc.material_count + wall.material];
-          const double m_eff = 1.0 / sc.contact_inv_mass[i];
+          const double m_eff = 1.0 / st.contact_inv_mass[i];
           const double kn_p = c.kn * p, kt_p = c.kt * p;
           const auto [gamma_n, gamma_t] = dashpots(c, m_eff, p, kn_p, kt_p);
           const Vec3 v_rel = st.velocity[i] - ws.velocity;
@@ -225,7 +225,7 @@ struct Kernel {
     }
   }
 
-  static ContactSummary run(const Scene& sc, State& st, NeighborSearch& nb, ForceWorkspace& work,
+  static ContactSummary run(const Scene& sc, State& st, const NeighborSearch& nb, ForceWorkspace& work,
                             bool advance, int threads) {
     const int n = sc.sphere_count;
     std::vector<Tally> tallies(threads);
@@ -234,8 +234,8 @@ struct Kernel {
       work.thread_force.resize(threads - 1);
       work.thread_torque.resize(threads - 1);
     }
-    PairList& spheres = nb.sphere_pairs;
-    PairList& members = nb.member_pairs;
+    const PairList& spheres = nb.sphere_pairs;
+    const PairList& members = nb.member_pairs;
     const int* active = nb.active_spheres.data();
     const int active_count = static_cast<int>(nb.active_spheres.size());
 #pragma omp parallel num_threads(threads)
@@ -283,9 +283,11 @@ struct Kernel {
       const std::vector<int>& busy = nb.busy_sphere_rows;
       const int busy_b = static_cast<int>(std::lower_bound(busy.begin(), busy.end(), b) - busy.begin());
       const int busy_e = static_cast<int>(std::lower_bound(busy.begin(), busy.end(), e) - busy.begin());
-      rows(sc, cv, spheres, advance, buf_f, buf_t, buf_f, buf_t, busy.data(), busy_b, busy_e, local);
+      rows(sc, cv, spheres, st.history.sphere_pairs, advance, buf_f, buf_t, buf_f, buf_t, busy.data(), busy_b, busy_e,
+           local);
       block(members.rows(), b, e);
-      rows(sc, cv, members, advance, buf_f, buf_t, st.force.data(), st.torque.data(), nullptr, b, e, local);
+      rows(sc, cv, members, st.history.member_pairs, advance, buf_f, buf_t, st.force.data(), st.torque.data(), nullptr,
+           b, e, local);
       tallies[t] = std::move(local);
 #pragma omp barrier
       // fold the other threads' buffers into the state, in thread order (partners of
@@ -303,10 +305,7 @@ struct Kernel {
         }
       }
     }
-    if (!sc.walls.empty()) {
-      work.wall_shear.resize(sc.walls.size() * n, Vec3::Zero());
-      walls(sc, st, work.wall_shear, advance, threads, tallies);
-    }
+    if (!sc.walls.empty()) walls(sc, st, st.history.walls, advance, threads, tallies);
     ContactSummary summary;
     summary.body_contacts.assign(sc.bodies.size(), 0);
     for (const Tally& tl : tallies) {
@@ -322,7 +321,7 @@ struct Kernel {
   }
 };
 
-using RunFn = ContactSummary (*)(const Scene&, State&, NeighborSearch&, ForceWorkspace&, bool, int);
+using RunFn = ContactSummary (*)(const Scene&, State&, const NeighborSearch&, ForceWorkspace&, bool, int);
 
 template <std::size_t Bits>
 constexpr RunFn kernel_for() {
@@ -338,7 +337,7 @@ constexpr auto kKernels = make_table(std::make_index_sequence<16>{});
 
 }  // namespace
 
-ContactSummary compute_forces(const Scene& scene, State& state, NeighborSearch& neighbors,
+ContactSummary compute_forces(const Scene& scene, State& state, const NeighborSearch& neighbors,
                               ForceWorkspace& work, bool advance_history, int threads) {
   const Effects& fx = scene.effects;
   const std::size_t bits = (fx.cohesion ? 1u : 0u) | (fx.rolling ? 2u : 0u) |

@@ -10,15 +10,15 @@
 
 namespace dem {
 
-// Scratch space reused between steps (per-thread force buffers).
+// Scratch space reused between steps (per-thread force buffers): nothing in it outlives a
+// force evaluation.
 struct ForceWorkspace {
   std::vector<std::vector<Vec3>> thread_force, thread_torque;  // threads 1..T-1
-  std::vector<Vec3> wall_shear;  // [wall * sphere_count + i]
 };
 
 // Clears forces, adds gravity, evaluates every contact. advance_history is false
 // only for the set-up evaluation before the first step (as LIGGGHTS does).
-ContactSummary compute_forces(const Scene& scene, State& state, NeighborSearch& neighbors,
+ContactSummary compute_forces(const Scene& scene, State& state, const NeighborSearch& neighbors,
                               ForceWorkspace& work, bool advance_history, int threads);
 
 }  // namespace dem

@@ -87,7 +87,7 @@ StepStatus check_step(const Scene& sc, const State& st, const DriftSummary& drif
     if (drift.lo[a] >= sc.domain.lo[a] && drift.hi[a] <= sc.domain.hi[a]) continue;
     for (int i = 0; i < sc.sphere_count; ++i) {
       const double x = st.position[i][a];
-      if (sc.frozen[i] || (x >= sc.domain.lo[a] && x <= sc.domain.hi[a])) continue;
+      if (held(st.motion[i]) || (x >= sc.domain.lo[a] && x <= sc.domain.hi[a])) continue;
       StepStatus s = failure(Check::kLeftDomain, st, i);
       s.value = x;
       s.limit = x < sc.domain.lo[a] ? sc.domain.lo[a] : sc.domain.hi[a];

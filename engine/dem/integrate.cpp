@@ -17,7 +17,7 @@ DriftSummary kick_and_drift_spheres(const Scene& sc, State& st, const std::vecto
 #pragma omp for schedule(static)
     for (int k = 0; k < n; ++k) {
       const int i = spheres[k];
-      if (sc.frozen[i]) continue;
+      if (held(st.motion[i])) continue;
       st.velocity[i] += (half_dt * sc.inv_mass[i]) * st.force[i];
       st.spin[i] += (half_dt * sc.inv_inertia[i]) * st.torque[i];
       st.position[i] += dt * st.velocity[i];
@@ -44,7 +44,7 @@ void kick_spheres(const Scene& sc, State& st, const std::vector<int>& spheres, i
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (int k = 0; k < n; ++k) {
     const int i = spheres[k];
-    if (sc.frozen[i]) continue;  // as in the first half kick: a frozen sphere keeps v = 0
+    if (held(st.motion[i])) continue;  // as in the first half kick: a frozen sphere keeps v = 0
     st.velocity[i] += (half_dt * sc.inv_mass[i]) * st.force[i];
     st.spin[i] += (half_dt * sc.inv_inertia[i]) * st.torque[i];
   }

@@ -37,7 +37,6 @@ void build_rows(int rows, int threads, PairList& list, Fill&& fill) {
   list.partner.clear();
   list.partner.reserve(list.offsets[rows]);
   for (const auto& p : partners) list.partner.insert(list.partner.end(), p.begin(), p.end());
-  list.shear.assign(list.partner.size(), Vec3::Zero());
 }
 
 // Adds the pairs (held i, awake j) found by the awake spheres' searches to the rows of
@@ -58,11 +57,12 @@ void insert_held_rows(std::vector<std::vector<std::pair<int, int>>>& found, Pair
   }
   list.offsets = std::move(offsets);
   list.partner = std::move(partner);
-  list.shear.assign(list.partner.size(), Vec3::Zero());
 }
 
-// Copies the history of every pair present in both lists (rows and partners ascending).
-void carry_history(const PairList& old, PairList& fresh) {
+// The histories of the fresh list's pairs: an old pair's where it is in both lists (rows
+// and partners ascending), zero for a new one.
+std::vector<Vec3> carry_history(const PairList& old, const std::vector<Vec3>& old_history, const PairList& fresh) {
+  std::vector<Vec3> history(fresh.partner.size(), Vec3::Zero());
   int ro = 0;
   for (int rn = 0; rn < fresh.rows(); ++rn) {
     const int particle = fresh.row_particle[rn];
@@ -73,9 +73,10 @@ void carry_history(const PairList& old, PairList& fresh) {
     const int ko_end = old.offsets[ro + 1];
     for (int kn = fresh.offsets[rn]; kn < fresh.offsets[rn + 1] && ko < ko_end; ++kn) {
       while (ko < ko_end && old.partner[ko] < fresh.partner[kn]) ++ko;
-      if (ko < ko_end && old.partner[ko] == fresh.partner[kn]) fresh.shear[kn] = old.shear[ko];
+      if (ko < ko_end && old.partner[ko] == fresh.partner[kn]) history[kn] = old_history[ko];
     }
   }
+  return history;
 }
 
 // Records each pair's periodic image at the build.
@@ -99,7 +100,6 @@ void drop_empty_rows(PairList& list) {
     for (int k = list.offsets[r]; k < list.offsets[r + 1]; ++k) kept.partner.push_back(list.partner[k]);
     kept.offsets.push_back(static_cast<int>(kept.partner.size()));
   }
-  kept.shear.assign(kept.partner.size(), Vec3::Zero());
   list = std::move(kept);
 }
 
@@ -111,23 +111,22 @@ CheckpointPairs flatten(const PairList& list) {
     out.particle.insert(out.particle.end(), list.offsets[r + 1] - list.offsets[r], list.row_particle[r]);
   out.partner = list.partner;
   out.image = list.image;
-  out.shear = list.shear;
   return out;
 }
 
 // A list from its pairs. Rows cover the particles [first, end): every one of them
 // (every_row: the sphere list) or only those with pairs (the member list). Throws
 // SceneError when the pairs are not in list order or name particles the scene lacks.
-PairList unflatten(const CheckpointPairs& pairs, int first, int end, bool every_row,
+PairList unflatten(const CheckpointPairs& pairs, size_t history_size, int first, int end, bool every_row,
                    int sphere_count, const char* what) {
   const auto fail = [what](const std::string& why) {
     throw SceneError(std::string("checkpoint ") + what + " pairs do not fit the scene: " + why);
   };
   const size_t count = pairs.partner.size();
-  if (pairs.particle.size() != count || pairs.image.size() != count || pairs.shear.size() != count)
-    fail("particle, partner, image and shear have " + std::to_string(pairs.particle.size()) + ", " +
+  if (pairs.particle.size() != count || pairs.image.size() != count || history_size != count)
+    fail("particle, partner, image and history have " + std::to_string(pairs.particle.size()) + ", " +
          std::to_string(count) + ", " + std::to_string(pairs.image.size()) + " and " +
-         std::to_string(pairs.shear.size()) + " entries");
+         std::to_string(history_size) + " entries");
   PairList list;
   list.offsets.push_back(0);
   if (every_row)
@@ -153,7 +152,6 @@ PairList unflatten(const CheckpointPairs& pairs, int first, int end, bool every_
   while (static_cast<int>(list.offsets.size()) <= rows) list.offsets.push_back(static_cast<int>(count));
   list.partner = pairs.partner;
   list.image = pairs.image;
-  list.shear = pairs.shear;
   return list;
 }
 
@@ -235,7 +233,7 @@ void NeighborSearch::bin_spheres(const Scene& scene, const State& state) {
   binned_.resize(n);
   for (int k = 0; k < n; ++k) {
     const int i = cell_items_[k];
-    binned_[k] = {state.position[i], scene.radius[i], i, scene.frozen[i]};
+    binned_[k] = {state.position[i], scene.radius[i], i, held(state.motion[i])};
   }
 }
 
@@ -299,7 +297,7 @@ void NeighborSearch::build(const Scene& scene, State& state, int threads) {
   const double* __restrict radius = scene.radius.data();
   std::vector<std::vector<std::pair<int, int>>> held_rows(threads);  // (held i, awake j > i)
   build_rows(n, threads, spheres, [&](int i, std::vector<int>& out) {
-    if (scene.frozen[i]) return;
+    if (held(state.motion[i])) return;
     const Vec3 xi = pos[i];
     const double ri_skin = radius[i] + skin;
     std::vector<std::pair<int, int>>& held = held_rows[omp_get_thread_num()];
@@ -308,14 +306,14 @@ void NeighborSearch::build(const Scene& scene, State& state, int threads) {
       if (b.index > i) {
         const double reach = ri_skin + b.radius;
         if (w.distance_sq(xi, b.position) < reach * reach) out.push_back(b.index);
-      } else if (b.index < i && b.frozen) {
+      } else if (b.index < i && b.held) {
         const double reach = (b.radius + skin) + radius[i];
         if (w.distance_sq(b.position, xi) < reach * reach) held.emplace_back(b.index, i);
       }
     });
   });
   insert_held_rows(held_rows, spheres);
-  carry_history(sphere_pairs, spheres);
+  state.history.sphere_pairs = carry_history(sphere_pairs, state.history.sphere_pairs, spheres);
   assign_images(spheres, state, wrap);
   sphere_pairs = std::move(spheres);
 
@@ -340,7 +338,7 @@ void NeighborSearch::build(const Scene& scene, State& state, int threads) {
     });
   });
   drop_empty_rows(member_list);
-  carry_history(member_pairs, member_list);
+  state.history.member_pairs = carry_history(member_pairs, state.history.member_pairs, member_list);
   assign_images(member_list, state, wrap);
   member_pairs = std::move(member_list);
   collect_active_members(scene);
@@ -379,7 +377,7 @@ void NeighborSearch::collect_active_members(const Scene& scene) {
 void NeighborSearch::collect_active_spheres(const Scene& scene, State& state) {
   const int n = scene.sphere_count;
   std::vector<unsigned char> active(n, 0);
-  for (int i = 0; i < n; ++i) active[i] = scene.frozen[i] == 0;
+  for (int i = 0; i < n; ++i) active[i] = state.motion[i] == Motion::kFree;
   busy_sphere_rows.clear();
   for (int r = 0; r < sphere_pairs.rows(); ++r)
     if (sphere_pairs.offsets[r + 1] > sphere_pairs.offsets[r]) {
@@ -421,8 +419,10 @@ void NeighborSearch::restore(const Scene& scene, const Checkpoint& c) {
                      std::to_string(c.reference_position.size()) + " sphere positions and " +
                      std::to_string(c.body_reference_position.size()) + " body poses for " +
                      std::to_string(n) + " spheres and " + std::to_string(scene.bodies.size()) + " bodies");
-  PairList spheres = unflatten(c.sphere_pairs, 0, n, true, n, "sphere-sphere");
-  PairList members = unflatten(c.member_pairs, n, scene.particle_count(), false, n, "member-sphere");
+  const ContactHistory& history = c.state.history;
+  PairList spheres = unflatten(c.sphere_pairs, history.sphere_pairs.size(), 0, n, true, n, "sphere-sphere");
+  PairList members =
+      unflatten(c.member_pairs, history.member_pairs.size(), n, scene.particle_count(), false, n, "member-sphere");
   sphere_pairs = std::move(spheres);
   member_pairs = std::move(members);
   collect_active_members(scene);

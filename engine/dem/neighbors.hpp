@@ -15,12 +15,12 @@
 
 namespace dem {
 
-// Compressed rows of partners, each with its tangential history.
+// Compressed rows of partners. Each pair's tangential history is in the State
+// (ContactHistory), in this list's pair order.
 struct PairList {
-  std::vector<int> row_particle;  // particle index of each row
-  std::vector<int> offsets;       // rows + 1
-  std::vector<int> partner;       // sphere index, ascending within a row
-  std::vector<Vec3> shear;        // tangential history (PAPER.md eq. 3, delta s_t)
+  std::vector<int> row_particle;  // [row]: particle index of the row
+  std::vector<int> offsets;       // [row + 1]
+  std::vector<int> partner;       // [pair]: sphere index, ascending within a row
   // periodic image of the partner, fixed at the build (positions wrap only then):
   // the kernel adds PeriodicWrap::image_shift[image[k]] instead of rounding per contact
   std::vector<std::uint8_t> image;
@@ -77,15 +77,17 @@ class NeighborSearch {
   void init(const Scene& scene);
 
   // Rebuilds both lists at the current state: wraps periodic positions, moves every
-  // member to its body's pose, picks the active members, carries the history over.
+  // member to its body's pose, picks the active members, carries the pairs' histories
+  // (State::history) over to the new lists' order.
   void build(const Scene& scene, State& state, int threads);
 
   // True when a sphere moved more than half the skin (max_sphere_shift_sq is the
   // largest squared displacement since the last build) or a body may have.
   bool needs_rebuild(const Scene& scene, const State& state, double max_sphere_shift_sq) const;
 
-  // The lists (pairs, images, history) and the references of the last build, into a
-  // checkpoint and back; restore throws SceneError on lists that do not fit the scene.
+  // The lists' topology (pairs, images) and the references of the last build, into a
+  // checkpoint and back (the histories travel in its State); restore throws SceneError
+  // on lists that do not fit the scene or the checkpoint's histories.
   void save(Checkpoint& c) const;
   void restore(const Scene& scene, const Checkpoint& c);
 
@@ -98,7 +100,7 @@ class NeighborSearch {
   // rebuild), so integration and force clearing pass over these, not over a bed asleep.
   std::vector<int> active_spheres;
   std::vector<int> busy_sphere_rows;  // rows of sphere_pairs with partners, ascending
-  // From the lists and scene.frozen (and the busy rows from the sphere list); zeroes the
+  // From the lists and State::motion (and the busy rows from the sphere list); zeroes the
   // force of the spheres left out.
   void collect_active_spheres(const Scene& scene, State& state);
   PeriodicWrap wrap;
@@ -121,7 +123,7 @@ class NeighborSearch {
     Vec3 position;
     double radius;
     int index;
-    int frozen;
+    int held;  // frozen, asleep or retired
   };
   std::vector<Binned> binned_;
   double cutoff_cell_ = 0.0;  // at least the largest reach of any pair

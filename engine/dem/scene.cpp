@@ -160,42 +160,31 @@ std::vector<int> spatial_order(const SceneDesc& d, double cell) {
 
 }  // namespace
 
-CompiledScene compile(const SceneDesc& d) {
-  validate(d);
-  CompiledScene out;
-  Scene& sc = out.scene;
-  State& st = out.state;
+namespace {
 
-  sc.materials = d.materials;
-  sc.material_count = static_cast<int>(d.materials.size());
-  sc.domain = d.domain;
-  sc.numerics = d.numerics;
-  sc.gravity = d.gravity;
-
-  // --- spheres, in cache-friendly order
+// Spheres, in cache-friendly order; returns the Rayleigh time of the smallest free one
+// and who it is (for the time-step guard's message).
+std::pair<double, std::string> compile_spheres(const SceneDesc& d, int particles, Scene& sc, State& st) {
   double max_sphere_r = 0.0;
   for (const SphereDesc& s : d.spheres) max_sphere_r = std::max(max_sphere_r, s.radius);
   const std::vector<int> order = spatial_order(d, std::max(2.0 * max_sphere_r, 1e-12));
-  int member_total = 0;
-  for (const BodyDesc& b : d.bodies) member_total += static_cast<int>(b.member_positions.size());
   const int n_spheres = static_cast<int>(d.spheres.size());
-  const int n = n_spheres + member_total;
   sc.sphere_count = n_spheres;
-  sc.radius.resize(n);
-  sc.mass.assign(n, 0.0);
-  sc.inv_mass.assign(n, 0.0);
-  sc.inv_inertia.assign(n, 0.0);
-  sc.contact_inv_mass.resize(n);
-  sc.material.resize(n);
-  sc.guard_radius.assign(n, std::numeric_limits<double>::infinity());
-  sc.body.assign(n, -1);
-  sc.frozen.assign(n, 0);
-  sc.source_index.resize(n);
-  st.position.resize(n);
-  st.velocity.assign(n, Vec3::Zero());
-  st.spin.assign(n, Vec3::Zero());
-  st.force.assign(n, Vec3::Zero());
-  st.torque.assign(n, Vec3::Zero());
+  sc.radius.resize(particles);
+  sc.mass.assign(particles, 0.0);
+  sc.inv_mass.assign(particles, 0.0);
+  sc.inv_inertia.assign(particles, 0.0);
+  sc.material.resize(particles);
+  sc.guard_radius.assign(particles, std::numeric_limits<double>::infinity());
+  sc.body.assign(particles, -1);
+  sc.source_index.resize(particles);
+  st.position.resize(particles);
+  st.velocity.assign(particles, Vec3::Zero());
+  st.spin.assign(particles, Vec3::Zero());
+  st.force.assign(particles, Vec3::Zero());
+  st.torque.assign(particles, Vec3::Zero());
+  st.motion.assign(particles, Motion::kFree);
+  st.contact_inv_mass.resize(particles);
 
   double min_rayleigh = std::numeric_limits<double>::infinity();
   std::string rayleigh_owner;
@@ -207,31 +196,33 @@ CompiledScene compile(const SceneDesc& d) {
     sc.guard_radius[i] = s.radius;
     sc.material[i] = s.material;
     sc.source_index[i] = order[i];
-    sc.frozen[i] = s.frozen ? 1 : 0;
     st.position[i] = s.position;
     if (s.frozen) {
-      sc.contact_inv_mass[i] = 0.0;  // infinitely heavy: m* is the partner's mass
+      st.motion[i] = Motion::kFrozen;
+      st.contact_inv_mass[i] = 0.0;  // infinitely heavy: m* is the partner's mass
       sc.effects.frozen = true;
-    } else {
-      sc.mass[i] = mass;
-      sc.inv_mass[i] = 1.0 / mass;
-      sc.inv_inertia[i] = 1.0 / (0.4 * mass * s.radius * s.radius);
-      sc.contact_inv_mass[i] = 1.0 / mass;
-      st.velocity[i] = s.velocity;
-      st.spin[i] = s.spin;
-      sc.max_free_radius = std::max(sc.max_free_radius, s.radius);
-      const double tr = rayleigh_time(mat, s.radius);
-      if (tr < min_rayleigh) {
-        min_rayleigh = tr;
-        rayleigh_owner = "sphere " + std::to_string(order[i]) + " (radius " +
-                         std::to_string(s.radius) + " m, material '" + mat.name + "')";
-      }
+      continue;
+    }
+    sc.mass[i] = mass;
+    sc.inv_mass[i] = 1.0 / mass;
+    sc.inv_inertia[i] = 1.0 / (0.4 * mass * s.radius * s.radius);
+    st.contact_inv_mass[i] = 1.0 / mass;
+    st.velocity[i] = s.velocity;
+    st.spin[i] = s.spin;
+    sc.max_free_radius = std::max(sc.max_free_radius, s.radius);
+    const double tr = rayleigh_time(mat, s.radius);
+    if (tr < min_rayleigh) {
+      min_rayleigh = tr;
+      rayleigh_owner = "sphere " + std::to_string(order[i]) + " (radius " + std::to_string(s.radius) +
+                       " m, material '" + mat.name + "')";
     }
   }
-  sc.rayleigh_time = min_rayleigh;
+  return {min_rayleigh, rayleigh_owner};
+}
 
-  // --- rigid bodies: principal frame, member offsets, initial pose
-  int next = n_spheres;
+// Rigid bodies: principal frame, member offsets, initial pose; members follow the spheres.
+void compile_bodies(const SceneDesc& d, Scene& sc, State& st) {
+  int next = sc.sphere_count;
   for (size_t b = 0; b < d.bodies.size(); ++b) {
     const BodyDesc& bd = d.bodies[b];
     Scene::Body body;
@@ -263,7 +254,7 @@ CompiledScene compile(const SceneDesc& d) {
       sc.material[next] = bd.material;
       sc.body[next] = static_cast<int>(b);
       sc.source_index[next] = static_cast<int>(m);
-      sc.contact_inv_mass[next] = 1.0 / bd.mass;  // a member counts with the body's mass
+      st.contact_inv_mass[next] = 1.0 / bd.mass;  // a member counts with the body's mass
       sc.max_member_radius = std::max(sc.max_member_radius, bd.member_radii[m]);
       st.position[next] = bd.member_positions[m];
       st.velocity[next] = bs.velocity + bs.spin.cross(offset_world);
@@ -274,39 +265,41 @@ CompiledScene compile(const SceneDesc& d) {
     st.bodies.push_back(bs);
   }
   sc.effects.bodies = !sc.bodies.empty();
+}
 
-  // --- walls
+void compile_walls(const SceneDesc& d, Scene& sc, State& st) {
   for (const PlaneWallDesc& wd : d.walls) {
     sc.walls.push_back({wd.name, wd.normal.normalized(), wd.material, wd.servo});
     st.walls.push_back({wd.point, wd.servo ? Vec3::Zero() : wd.velocity, 0.0});
   }
   sc.effects.walls = !sc.walls.empty();
-  sc.effects.periodic = d.periodic;
-  sc.effects.gravity = d.gravity.squaredNorm() > 0;
+  st.history.walls.assign(sc.walls.size() * static_cast<size_t>(sc.sphere_count), Vec3::Zero());
+}
 
-  // --- which material pairs can meet decides cohesion and rolling. Evaluated
-  // contacts: free sphere with any sphere, member or wall; member with any sphere
-  // (never frozen-frozen, member-member or member-wall).
+// Which material pairs can meet decides cohesion, rolling and the damping form. Evaluated
+// contacts: free sphere with any sphere, member or wall; member with any sphere (never
+// frozen-frozen, member-member or member-wall). Returns can_meet[a * nmat + b].
+std::vector<char> derive_contact_effects(const SceneDesc& d, Scene& sc, const State& st) {
   const int nmat = sc.material_count;
   std::vector<char> free_mat(nmat, 0), sphere_mat(nmat, 0), member_mat(nmat, 0), wall_mat(nmat, 0);
-  for (int i = 0; i < n; ++i) {
-    if (i >= n_spheres) {
+  for (int i = 0; i < sc.particle_count(); ++i) {
+    if (i >= sc.sphere_count) {
       member_mat[sc.material[i]] = 1;
       continue;
     }
     sphere_mat[sc.material[i]] = 1;
-    if (!sc.frozen[i]) free_mat[sc.material[i]] = 1;
+    if (st.motion[i] == Motion::kFree) free_mat[sc.material[i]] = 1;
   }
   for (const auto& w : sc.walls) wall_mat[w.material] = 1;
   auto meets_one_way = [&](int a, int b) {
-    return (free_mat[a] && (sphere_mat[b] || member_mat[b] || wall_mat[b])) ||
-           (member_mat[a] && sphere_mat[b]);
+    return (free_mat[a] && (sphere_mat[b] || member_mat[b] || wall_mat[b])) || (member_mat[a] && sphere_mat[b]);
   };
-  auto can_meet = [&](int a, int b) { return meets_one_way(a, b) || meets_one_way(b, a); };
+  std::vector<char> can_meet(nmat * nmat, 0);
   bool want_cohesion = false, want_rolling = false, want_restitution = false;
   for (int a = 0; a < nmat; ++a)
     for (int b = 0; b < nmat; ++b) {
-      if (!can_meet(a, b)) continue;
+      if (!(meets_one_way(a, b) || meets_one_way(b, a))) continue;
+      can_meet[a * nmat + b] = 1;
       const ContactLaw& law = d.pair_law(a, b);
       want_cohesion |= law.kc > 0;
       want_rolling |= law.mu_r > 0;
@@ -315,21 +308,26 @@ CompiledScene compile(const SceneDesc& d) {
   sc.effects.cohesion = want_cohesion && d.effects.allow_cohesion;
   sc.effects.rolling = want_rolling && d.effects.allow_rolling;
   sc.effects.restitution_damping = want_restitution;
+  return can_meet;
+}
 
-  // --- kernel-ready coefficients; one damping form per scene keeps the kernel branch-free
+// Kernel-ready coefficients; one damping form per scene keeps the kernel branch-free.
+void compile_pair_coefficients(const SceneDesc& d, const std::vector<char>& can_meet, Scene& sc) {
+  const int nmat = sc.material_count;
+  const bool restitution_form = sc.effects.restitution_damping;
   sc.pairs.resize(nmat * nmat);
   for (int a = 0; a < nmat; ++a)
     for (int b = 0; b < nmat; ++b) {
       const ContactLaw& law = d.pair_law(a, b);
       const bool restitution = law.damping == DampingModel::kRestitution;
-      if (can_meet(a, b) && restitution != want_restitution)
+      if (can_meet[a * nmat + b] && restitution != restitution_form)
         throw SceneError("materials " + std::to_string(a) + " and " + std::to_string(b) +
                          ": a scene uses one damping form for all pairs that meet, but this "
                          "pair and another differ (stiffness coefficients vs restitution)");
       PairCoefficients& c = sc.pairs[a * nmat + b];
       c.kn = law.kn;
       c.kt = law.kt;
-      if (want_restitution) {
+      if (restitution_form) {
         c.damp_n = c.damp_t = restitution ? restitution_damping_coefficient(law.restitution) : 0.0;
       } else {
         c.damp_n = law.cn;
@@ -339,17 +337,41 @@ CompiledScene compile(const SceneDesc& d) {
       c.mu_r = sc.effects.rolling ? law.mu_r : 0.0;
       c.kc = sc.effects.cohesion ? law.kc : 0.0;
     }
+}
 
-  // --- time step guard
-  if (std::isfinite(min_rayleigh) &&
-      d.numerics.dt > d.numerics.max_rayleigh_fraction * min_rayleigh) {
-    std::ostringstream os;
-    os << "time step " << d.numerics.dt << " s is " << d.numerics.dt / min_rayleigh
-       << " of the Rayleigh time " << min_rayleigh << " s of the smallest free particle, "
-       << rayleigh_owner << "; the limit is " << d.numerics.max_rayleigh_fraction
-       << " (Numerics::max_rayleigh_fraction)";
-    throw SceneError(os.str());
-  }
+void check_time_step(const Numerics& numerics, double min_rayleigh, const std::string& rayleigh_owner) {
+  if (!std::isfinite(min_rayleigh) || numerics.dt <= numerics.max_rayleigh_fraction * min_rayleigh) return;
+  std::ostringstream os;
+  os << "time step " << numerics.dt << " s is " << numerics.dt / min_rayleigh << " of the Rayleigh time "
+     << min_rayleigh << " s of the smallest free particle, " << rayleigh_owner << "; the limit is "
+     << numerics.max_rayleigh_fraction << " (Numerics::max_rayleigh_fraction)";
+  throw SceneError(os.str());
+}
+
+}  // namespace
+
+CompiledScene compile(const SceneDesc& d) {
+  validate(d);
+  CompiledScene out;
+  Scene& sc = out.scene;
+  State& st = out.state;
+  sc.materials = d.materials;
+  sc.material_count = static_cast<int>(d.materials.size());
+  sc.domain = d.domain;
+  sc.numerics = d.numerics;
+  sc.gravity = d.gravity;
+
+  int particles = static_cast<int>(d.spheres.size());
+  for (const BodyDesc& b : d.bodies) particles += static_cast<int>(b.member_positions.size());
+  const auto [min_rayleigh, rayleigh_owner] = compile_spheres(d, particles, sc, st);
+  sc.rayleigh_time = min_rayleigh;
+  compile_bodies(d, sc, st);
+  compile_walls(d, sc, st);
+  sc.effects.periodic = d.periodic;
+  sc.effects.gravity = d.gravity.squaredNorm() > 0;
+  compile_pair_coefficients(d, derive_contact_effects(d, sc, st), sc);
+  check_time_step(d.numerics, min_rayleigh, rayleigh_owner);
+
   // default skin: half the largest free radius. dem_bench on a settled bed of 4-8 mm
   // spheres: 0.4 mm skin rebuilt every ~30 steps (19 % of the step), 2 mm every ~400 (2 %)
   if (sc.numerics.skin <= 0) sc.numerics.skin = sc.max_free_radius > 0 ? 0.5 * sc.max_free_radius : 1e-3;

@@ -42,20 +42,18 @@ struct PairCoefficients {
 };
 
 struct Scene {
-  // per particle (same indexing as State)
+  // [particle] (same indexing as State): spheres occupy [0, sphere_count), members follow
   std::vector<double> radius;
-  std::vector<double> mass;              // 0 for frozen particles and body members
+  std::vector<double> mass;              // 0 for frozen spheres and body members
   std::vector<double> inv_mass;          // 0 likewise
   std::vector<double> inv_inertia;       // 1 / (0.4 m R^2), 0 likewise
-  std::vector<double> contact_inv_mass;  // 1/m for m* (member: 1/M_body, frozen: 0)
   std::vector<int> material;
   // radius the overlap guard measures against: a body member's is infinite, since a
   // grain pressed into a wheel's sheet of overlapping members is judged by its own size
   std::vector<double> guard_radius;
   std::vector<int> body;                 // owning body, -1 for a sphere
-  std::vector<unsigned char> frozen;
   std::vector<int> source_index;         // index in SceneDesc::spheres, or member index in its body
-  int sphere_count = 0;                  // spheres occupy [0, sphere_count), members follow
+  int sphere_count = 0;
 
   struct Body {
     std::string name;
@@ -90,6 +88,13 @@ struct Scene {
   double max_member_radius = 0.0;
 
   int particle_count() const { return static_cast<int>(radius.size()); }
+  // Frozen in the description (State::motion starts kFrozen): a sphere without mass.
+  bool frozen_in_description(int i) const { return i < sphere_count && inv_mass[i] == 0.0; }
+  // 1/m for m* as compiled: a sphere's own (0 when frozen), a member's body's. A retired
+  // sphere's is 0 (State::contact_inv_mass).
+  double compiled_contact_inv_mass(int i) const {
+    return body[i] >= 0 ? 1.0 / bodies[body[i]].mass : inv_mass[i];
+  }
   const PairCoefficients& pair(int a, int b) const { return pairs[a * material_count + b]; }
 };
 

@@ -23,7 +23,9 @@ struct Reach {
 
 }  // namespace
 
-SleepChange update_sleep(Scene& sc, State& st, const NeighborSearch& nb, SleepBook& book, double interval) {
+SleepChange update_sleep(const Scene& sc, State& st, const NeighborSearch& nb, double interval) {
+  SleepClocks& book = st.sleep;
+  std::vector<Motion>& motion = st.motion;
   const Sleeping& cfg = sc.numerics.sleeping;
   const int n = sc.sphere_count;
   book.still_time.resize(n, 0.0);
@@ -52,7 +54,7 @@ SleepChange update_sleep(Scene& sc, State& st, const NeighborSearch& nb, SleepBo
   };
   SleepChange change;
   const auto wake = [&](int i) {
-    sc.frozen[i] = 0;
+    motion[i] = Motion::kFree;
     book.still_time[i] = 0.0;
     book.anchor[i] = st.position[i];
     ++book.tally.woke;
@@ -66,9 +68,9 @@ SleepChange update_sleep(Scene& sc, State& st, const NeighborSearch& nb, SleepBo
     const int i = list.row_particle[r];
     for (int k = list.offsets[r]; k < list.offsets[r + 1]; ++k) {
       const int j = list.partner[k];
-      const unsigned char fi = sc.frozen[i], fj = sc.frozen[j];
-      if (!((fi == kAsleep && fj == 0) || (fi == 0 && fj == kAsleep))) continue;
-      const int awake = fi == 0 ? i : j, sleeper = fi == 0 ? j : i;
+      const Motion fi = motion[i], fj = motion[j];
+      if (!((fi == Motion::kAsleep && fj == Motion::kFree) || (fi == Motion::kFree && fj == Motion::kAsleep))) continue;
+      const int awake = fi == Motion::kFree ? i : j, sleeper = fi == Motion::kFree ? j : i;
       if (grain_speed(st, awake) <= cfg.wake_speed) continue;
       const Vec3 dx = st.position[i] - st.position[j] + nb.wrap.image_shift[list.image[k]];
       const double reach = sc.radius[i] + sc.radius[j];
@@ -82,32 +84,32 @@ SleepChange update_sleep(Scene& sc, State& st, const NeighborSearch& nb, SleepBo
   const double margin = 1.5 * cfg.wake_distance;
   bool body_wakes = false;
   for (int i = 0; i < n && !reaches.empty() && !body_wakes; ++i)
-    body_wakes = sc.frozen[i] == kAsleep && near_moving_body(i, cfg.wake_distance);
+    body_wakes = motion[i] == Motion::kAsleep && near_moving_body(i, cfg.wake_distance);
   for (int i = 0; i < n && body_wakes; ++i)
-    if (sc.frozen[i] == kAsleep && near_moving_body(i, margin)) wake(i);
+    if (motion[i] == Motion::kAsleep && near_moving_body(i, margin)) wake(i);
 
   // 3. awake free spheres still for still_time, and beyond the margin of moving bodies, fall asleep
   int awake = 0, asleep = 0;
   for (int i = 0; i < n; ++i) {
-    if (sc.frozen[i] == kFrozen) continue;
+    if (motion[i] == Motion::kFrozen || motion[i] == Motion::kRetired) continue;
     // shortest image: a rebuild wraps a grain that crossed a periodic face
     const bool in_place = nb.wrap.distance_sq(st.position[i], book.anchor[i]) <= still_distance * still_distance;
-    const bool still = sc.frozen[i] == 0 && in_place && !near_moving_body(i, margin);
-    if (sc.frozen[i] == 0 && !still) {  // the clock starts again, from here
+    const bool still = motion[i] == Motion::kFree && in_place && !near_moving_body(i, margin);
+    if (motion[i] == Motion::kFree && !still) {  // the clock starts again, from here
       book.still_time[i] = 0.0;
       book.anchor[i] = st.position[i];
     } else if (still) {
       book.still_time[i] += interval;
     }
     if (still && book.still_time[i] >= cfg.still_time) {
-      sc.frozen[i] = kAsleep;
+      motion[i] = Motion::kAsleep;
       book.still_time[i] = 0.0;
       st.velocity[i].setZero();
       st.spin[i].setZero();
       ++book.tally.fell_asleep;
       ++change.fell_asleep;
     }
-    (sc.frozen[i] == kAsleep ? asleep : awake) += 1;
+    (motion[i] == Motion::kAsleep ? asleep : awake) += 1;
   }
   ++book.tally.checks;
   book.tally.awake_fraction_sum += awake + asleep > 0 ? static_cast<double>(awake) / (awake + asleep) : 1.0;

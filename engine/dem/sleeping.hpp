@@ -1,25 +1,14 @@
 #pragma once
 // Sleeping soil (Numerics::sleeping; its rules and defaults are in scene_desc.hpp).
-// A sleeping sphere is marked scene.frozen[i] == kAsleep: every loop that skips frozen
-// spheres (integration, walls, guards, the lists' held-held pairs) skips it too, while
-// it keeps its mass, so an awake sphere meets it as it would meet a grain at rest.
+// A sleeping sphere has State::motion kAsleep: every loop that skips held spheres
+// (integration, walls, guards, the lists' held-held pairs) skips it, while it keeps its
+// mass, so an awake sphere meets it as it would meet a grain at rest.
 #include <vector>
 
 #include "dem/neighbors.hpp"
 #include "dem/scene.hpp"
-#include "dem/sleep_tally.hpp"
 
 namespace dem {
-
-constexpr unsigned char kFrozen = 1;  // frozen by the scene, or retired after leaving the domain
-constexpr unsigned char kAsleep = 2;
-
-// What the decisions carry from one check to the next.
-struct SleepBook {
-  std::vector<double> still_time;  // per sphere: how long it has been still, s (asleep: 0)
-  std::vector<Vec3> anchor;        // per sphere: where it was when its still clock started
-  SleepTally tally;
-};
 
 struct SleepChange {
   int woke = 0, fell_asleep = 0;
@@ -32,6 +21,7 @@ struct SleepChange {
 // Sleeping::check_interval. A sphere that woke must be listed against its held neighbours
 // before the next force evaluation (World rebuilds at once); one that fell asleep may stay
 // listed a while (it only costs its pairs).
-SleepChange update_sleep(Scene& scene, State& state, const NeighborSearch& neighbors, SleepBook& book, double interval);
+// The clocks it carries from one check to the next are State::sleep.
+SleepChange update_sleep(const Scene& scene, State& state, const NeighborSearch& neighbors, double interval);
 
 }  // namespace dem

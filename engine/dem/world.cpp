@@ -26,11 +26,12 @@ void World::setup() {
     sleep_every_ = std::max<std::int64_t>(1, std::llround(sleeping.check_interval / scene_.numerics.dt));
   if (sleeping.enabled) {
     // a settled start: every free sphere slower than still_speed has been still for still_time
-    sleep_.still_time.assign(scene_.sphere_count, 0.0);
-    sleep_.anchor.assign(state_.position.begin(), state_.position.begin() + scene_.sphere_count);
+    SleepClocks& clocks = state_.sleep;
+    clocks.still_time.assign(scene_.sphere_count, 0.0);
+    clocks.anchor.assign(state_.position.begin(), state_.position.begin() + scene_.sphere_count);
     for (int i = 0; i < scene_.sphere_count && sleeping.settled_start; ++i)
-      if (scene_.frozen[i] == 0 && state_.velocity[i].norm() < sleeping.still_speed)
-        sleep_.still_time[i] = sleeping.still_time;
+      if (state_.motion[i] == Motion::kFree && state_.velocity[i].norm() < sleeping.still_speed)
+        clocks.still_time[i] = sleeping.still_time;
   }
   // forces before the first step, without advancing the history (LIGGGHTS setup)
   neighbors_.init(scene_);
@@ -82,8 +83,8 @@ StepStatus World::step() {
   // unlisted at the next rebuild, or at every 8th check at the latest (rebuilds cost O(N))
   bool relist = false;
   if (sleep_every_ > 0 && state_.step % sleep_every_ == 0) {
-    const SleepChange c = update_sleep(scene_, state_, neighbors_, sleep_, static_cast<double>(sleep_every_) * dt);
-    relist = c.woke > 0 || (c.fell_asleep > 0 && sleep_.tally.checks % 8 == 0);
+    const SleepChange c = update_sleep(scene_, state_, neighbors_, static_cast<double>(sleep_every_) * dt);
+    relist = c.woke > 0 || (c.fell_asleep > 0 && state_.sleep.tally.checks % 8 == 0);
   }
   if (relist || neighbors_.needs_rebuild(scene_, state_, drift.max_shift_sq))
     neighbors_.build(scene_, state_, threads_);
@@ -132,7 +133,7 @@ int World::retire_escaped_spheres() {
   // (forces.cpp), though it may stay listed against them until the next rebuild.
   int retired = 0;
   for (int i = 0; i < scene_.sphere_count; ++i) {
-    if (scene_.frozen[i]) continue;
+    if (held(state_.motion[i])) continue;
     bool outside = false;
     for (int a = 0; a < 3; ++a)
       outside |= !scene_.effects.periodic[a] &&
@@ -145,11 +146,18 @@ int World::retire_escaped_spheres() {
 }
 
 void World::retire(int i) {
-  retired_.push_back({i, scene_.mass[i], scene_.inv_mass[i], scene_.inv_inertia[i], scene_.contact_inv_mass[i]});
-  scene_.frozen[i] = kFrozen;
-  scene_.mass[i] = scene_.inv_mass[i] = scene_.inv_inertia[i] = scene_.contact_inv_mass[i] = 0.0;
+  state_.motion[i] = Motion::kRetired;
+  state_.contact_inv_mass[i] = 0.0;
   state_.velocity[i].setZero();
   state_.spin[i].setZero();
+}
+
+int World::retired_count() const {
+  return static_cast<int>(std::count(state_.motion.begin(), state_.motion.end(), Motion::kRetired));
+}
+
+int World::asleep_count() const {
+  return static_cast<int>(std::count(state_.motion.begin(), state_.motion.end(), Motion::kAsleep));
 }
 
 Checkpoint World::save_checkpoint() const {
@@ -157,82 +165,62 @@ Checkpoint World::save_checkpoint() const {
   c.sphere_count = scene_.sphere_count;
   c.state = state_;
   neighbors_.save(c);
-  c.wall_shear = work_.wall_shear;
-  for (const Retired& r : retired_) c.retired.push_back(r.sphere);
-  for (int i = 0; i < scene_.sphere_count; ++i)
-    if (scene_.frozen[i] == kAsleep) c.asleep.push_back(i);
-  c.still_time = sleep_.still_time;
-  c.still_anchor = sleep_.anchor;
-  c.sleep = sleep_.tally;
   c.contacts = contacts_;
   return c;
 }
+
+namespace {
+
+std::string count(size_t k) { return std::to_string(k); }
+
+// What each particle of a checkpoint does must fit the scene: frozen exactly where the
+// description freezes, members free.
+void check_motion(const Scene& sc, const std::vector<Motion>& motion) {
+  for (int i = 0; i < sc.particle_count(); ++i) {
+    const Motion m = motion[i];
+    const bool fits = sc.frozen_in_description(i) ? m == Motion::kFrozen
+                      : i >= sc.sphere_count      ? m == Motion::kFree
+                                                  : m != Motion::kFrozen && m <= Motion::kRetired;
+    if (!fits)
+      throw SceneError("checkpoint gives particle " + std::to_string(i) + " motion " +
+                       std::to_string(static_cast<int>(m)) + ", which does not fit the scene (frozen there: " +
+                       (sc.frozen_in_description(i) ? "yes" : "no") + ", body member: " +
+                       (i >= sc.sphere_count ? "yes" : "no") + ")");
+  }
+}
+
+}  // namespace
 
 void World::load_checkpoint(const Checkpoint& c) {
   const State& st = c.state;
   const size_t particles = static_cast<size_t>(scene_.particle_count());
   const size_t n = static_cast<size_t>(scene_.sphere_count);
-  const auto count = [](size_t k) { return std::to_string(k); };
   if (static_cast<size_t>(c.sphere_count) != n || st.position.size() != particles ||
       st.velocity.size() != particles || st.spin.size() != particles || st.force.size() != particles ||
-      st.torque.size() != particles || st.bodies.size() != scene_.bodies.size() ||
+      st.torque.size() != particles || st.motion.size() != particles || st.bodies.size() != scene_.bodies.size() ||
       st.walls.size() != scene_.walls.size())
-    throw SceneError("checkpoint of another scene: " + count(static_cast<size_t>(c.sphere_count)) +
-                     " spheres, " + count(st.position.size()) + " particles, " + count(st.bodies.size()) +
-                     " bodies and " + count(st.walls.size()) + " walls, the scene has " + count(n) + ", " +
-                     count(particles) + ", " + count(scene_.bodies.size()) + " and " +
-                     count(scene_.walls.size()));
-  const size_t wall_shear = scene_.walls.size() * n;
-  if (c.wall_shear.size() != wall_shear || c.contacts.body_contacts.size() != scene_.bodies.size())
-    throw SceneError("checkpoint does not fit the scene: " + count(c.wall_shear.size()) +
+    throw SceneError("checkpoint of another scene: " + count(static_cast<size_t>(c.sphere_count)) + " spheres, " +
+                     count(st.position.size()) + " particles, " + count(st.bodies.size()) + " bodies and " +
+                     count(st.walls.size()) + " walls, the scene has " + count(n) + ", " + count(particles) + ", " +
+                     count(scene_.bodies.size()) + " and " + count(scene_.walls.size()));
+  const size_t wall_history = scene_.walls.size() * n;
+  if (st.history.walls.size() != wall_history || c.contacts.body_contacts.size() != scene_.bodies.size())
+    throw SceneError("checkpoint does not fit the scene: " + count(st.history.walls.size()) +
                      " wall histories and " + count(c.contacts.body_contacts.size()) + " body contact counts for " +
-                     count(wall_shear) + " and " + count(scene_.bodies.size()));
-  if ((!c.still_time.empty() && c.still_time.size() != n) || c.still_anchor.size() != c.still_time.size())
-    throw SceneError("checkpoint has " + count(c.still_time.size()) + " still times and " +
-                     count(c.still_anchor.size()) + " still anchors for " + count(n) + " spheres");
-  // the retired set: revive this World's (latest first) and wake its sleepers, then
-  // retire the checkpoint's and put its sleepers to sleep
-  std::vector<unsigned char> revived_frozen(scene_.frozen);
-  for (unsigned char& f : revived_frozen)
-    if (f == kAsleep) f = 0;
-  for (auto r = retired_.rbegin(); r != retired_.rend(); ++r) revived_frozen[r->sphere] = 0;
-  for (size_t k = 0; k < c.retired.size(); ++k) {
-    const int i = c.retired[k];
-    if (i < 0 || static_cast<size_t>(i) >= n || revived_frozen[i])
-      throw SceneError("checkpoint retires sphere " + std::to_string(i) +
-                       ", which is not a free sphere of the scene (or is retired twice)");
-    revived_frozen[i] = 1;
-  }
-  for (size_t k = 0; k < c.asleep.size(); ++k) {
-    const int i = c.asleep[k];
-    if (i < 0 || static_cast<size_t>(i) >= n || revived_frozen[i] || (k > 0 && i <= c.asleep[k - 1]))
-      throw SceneError("checkpoint puts sphere " + std::to_string(i) +
-                       " to sleep, which is not a free sphere of the scene (or is out of order)");
-  }
+                     count(wall_history) + " and " + count(scene_.bodies.size()));
+  const SleepClocks& clocks = st.sleep;
+  if ((!clocks.still_time.empty() && clocks.still_time.size() != n) || clocks.anchor.size() != clocks.still_time.size())
+    throw SceneError("checkpoint has " + count(clocks.still_time.size()) + " still times and " +
+                     count(clocks.anchor.size()) + " still anchors for " + count(n) + " spheres");
+  check_motion(scene_, st.motion);
   neighbors_.restore(scene_, c);  // validates the lists before anything changes
-  for (auto r = retired_.rbegin(); r != retired_.rend(); ++r) {
-    scene_.frozen[r->sphere] = 0;
-    scene_.mass[r->sphere] = r->mass;
-    scene_.inv_mass[r->sphere] = r->inv_mass;
-    scene_.inv_inertia[r->sphere] = r->inv_inertia;
-    scene_.contact_inv_mass[r->sphere] = r->contact_inv_mass;
-  }
-  retired_.clear();
-  for (unsigned char& f : scene_.frozen)
-    if (f == kAsleep) f = 0;
-  for (const int i : c.retired) retire(i);
-  for (const int i : c.asleep) scene_.frozen[i] = kAsleep;
+  state_ = st;
+  // the effective masses follow from the scene and what each sphere does
+  for (size_t i = 0; i < particles; ++i)
+    state_.contact_inv_mass[i] =
+        state_.motion[i] == Motion::kRetired ? 0.0 : scene_.compiled_contact_inv_mass(static_cast<int>(i));
   neighbors_.collect_active_spheres(scene_, state_);  // of the checkpoint's frozen and sleeping
-  sleep_.still_time = c.still_time;
-  sleep_.anchor = c.still_anchor;
-  sleep_.tally = c.sleep;
-  state_ = st;  // after retire(), which zeroes velocities the checkpoint already has
-  work_.wall_shear = c.wall_shear;
   contacts_ = c.contacts;
-}
-
-int World::asleep_count() const {
-  return static_cast<int>(std::count(scene_.frozen.begin(), scene_.frozen.begin() + scene_.sphere_count, kAsleep));
 }
 
 void World::sync_all_members() {
@@ -242,7 +230,7 @@ void World::sync_all_members() {
 double World::sphere_kinetic_energy() const {
   double e = 0.0;
   for (int i = 0; i < scene_.sphere_count; ++i) {
-    if (scene_.frozen[i]) continue;
+    if (held(state_.motion[i])) continue;
     const double m = scene_.mass[i];
     const double inertia = 0.4 * m * scene_.radius[i] * scene_.radius[i];
     e += 0.5 * m * state_.velocity[i].squaredNorm() + 0.5 * inertia * state_.spin[i].squaredNorm();
@@ -273,13 +261,13 @@ std::uint64_t World::state_hash() const {
     f.bytes(b.orientation.coeffs().data(), sizeof(double) * 4);
   }
   for (const WallState& w : state_.walls) f.bytes(w.point.data(), sizeof(double) * 3);
-  f.vecs(neighbors_.sphere_pairs.shear);
-  f.vecs(neighbors_.member_pairs.shear);
-  f.vecs(work_.wall_shear);
+  f.vecs(state_.history.sphere_pairs);
+  f.vecs(state_.history.member_pairs);
+  f.vecs(state_.history.walls);
   if (sleep_every_ > 0) {  // only then, so that hashes without sleeping stay as they were
-    f.bytes(scene_.frozen.data(), scene_.frozen.size());
-    f.bytes(sleep_.still_time.data(), sleep_.still_time.size() * sizeof(double));
-    f.vecs(sleep_.anchor);
+    f.bytes(state_.motion.data(), state_.motion.size());
+    f.bytes(state_.sleep.still_time.data(), state_.sleep.still_time.size() * sizeof(double));
+    f.vecs(state_.sleep.anchor);
   }
   f.bytes(&state_.step, sizeof(state_.step));
   return f.h;

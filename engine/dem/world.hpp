@@ -40,11 +40,11 @@ class World {
   const NeighborSearch& neighbors() const { return neighbors_; }
   const ContactSummary& last_contacts() const { return contacts_; }
   int threads() const { return threads_; }
-  int retired_count() const { return static_cast<int>(retired_.size()); }  // spheres retired after leaving the domain
+  int retired_count() const;  // spheres retired after leaving the domain
   const StageTimes& stage_times() const { return times_; }
   // Sleeping soil (Numerics::sleeping): spheres asleep now, and the run's tally so far.
   int asleep_count() const;
-  const SleepTally& sleep_tally() const { return sleep_.tally; }
+  const SleepTally& sleep_tally() const { return state_.sleep.tally; }
 
   // Also re-applies the body forces now, so the first half kick already sees it.
   void set_controller(Controller controller);
@@ -58,10 +58,11 @@ class World {
 
   // Everything stepping changes (dem/checkpoint.hpp). A World of the same scene
   // description and thread count that loads it steps on bit for bit as this one
-  // would. Loading replaces the state, the lists and the retired set (spheres this
-  // World retired and the checkpoint did not come back to life) and the sleepers; it neither calls
-  // the controller nor recomputes forces. Throws SceneError when the checkpoint is
-  // of another scene (particle, sphere, body or wall counts, lists out of range).
+  // would. Loading replaces the state (what each sphere does included: retired and
+  // sleeping spheres come and go with it) and the lists; it neither calls the
+  // controller nor recomputes forces. Throws SceneError when the checkpoint is of
+  // another scene (particle, sphere, body or wall counts, a frozen sphere that is not
+  // frozen in the scene or the other way round, lists out of range).
   Checkpoint save_checkpoint() const;
   void load_checkpoint(const Checkpoint& checkpoint);
 
@@ -71,20 +72,13 @@ class World {
   int retire_escaped_spheres();
   void retire(int sphere);  // frozen where it is, massless, never integrated again
 
-  Scene scene_;
+  const Scene scene_;
   State state_;
   NeighborSearch neighbors_;
   ForceWorkspace work_;
   ContactSummary contacts_;
   Controller controller_;
   int threads_ = 1;
-  // retired spheres, in order, with the masses they had (a load may revive them)
-  struct Retired {
-    int sphere;
-    double mass, inv_mass, inv_inertia, contact_inv_mass;
-  };
-  std::vector<Retired> retired_;
-  SleepBook sleep_;
   std::int64_t sleep_every_ = 0;  // steps between sleep/wake decisions; 0: sleeping off
   StageTimes times_;
 };

@@ -17,7 +17,9 @@ namespace {
 
 using dem::io::Hdf5File;
 
-constexpr const char* kFormat = "wheelsoil dem checkpoint 1";
+// 2: what each sphere does as one motion code per particle, and the histories from the
+// State (1 listed retired and sleeping spheres instead; it is refused, naming both)
+constexpr const char* kFormat = "wheelsoil dem checkpoint 2";
 
 using ParticleVectors = std::vector<dem::Vec3> dem::State::*;
 const std::pair<const char*, ParticleVectors> kParticleVectors[] = {
@@ -74,11 +76,12 @@ std::vector<Field> gather(const std::vector<dem::BodyState>& bodies, Get get) {
   return out;
 }
 
-void write_pairs(Hdf5File& f, const std::string& group, const dem::CheckpointPairs& p) {
+void write_pairs(Hdf5File& f, const std::string& group, const dem::CheckpointPairs& p,
+                 const std::vector<dem::Vec3>& history) {
   f.write(group + "/particle", p.particle);
   f.write(group + "/partner", p.partner);
   f.write(group + "/image", p.image);
-  write_vectors(f, group + "/shear", p.shear);
+  write_vectors(f, group + "/shear", history);
 }
 
 // Makes what is on disk under `path` durable before the rename publishes it.
@@ -118,13 +121,13 @@ class Reader {
       fail("'" + name + "' has " + std::to_string(v.size()) + " entries, expected " + std::to_string(*rows));
     return v;
   }
-  dem::CheckpointPairs pairs(const std::string& group) const {
+  dem::CheckpointPairs pairs(const std::string& group, std::vector<dem::Vec3>& history) const {
     dem::CheckpointPairs p;
     p.partner = values<std::int32_t>(group + "/partner", std::nullopt);
     const std::size_t n = p.partner.size();
     p.particle = values<std::int32_t>(group + "/particle", n);
     p.image = values<std::uint8_t>(group + "/image", n);
-    p.shear = vectors(group + "/shear", n);
+    history = vectors(group + "/shear", n);
     return p;
   }
   template <class T>
@@ -155,6 +158,10 @@ void write_checkpoint(const std::filesystem::path& path, const dem::Checkpoint& 
   {
     Hdf5File f = Hdf5File::create(partial);
     for (const auto& [name, field] : kParticleVectors) write_vectors(f, std::string("/particles/") + name, st.*field);
+    std::vector<std::uint8_t> motion(st.motion.size());
+    std::transform(st.motion.begin(), st.motion.end(), motion.begin(),
+                   [](dem::Motion m) { return static_cast<std::uint8_t>(m); });
+    f.write("/particles/motion", motion);
     for (const auto& [name, field] : kBodyVectors)
       write_vectors(f, std::string("/bodies/") + name,
                     gather<dem::Vec3>(st.bodies, [field](const dem::BodyState& b) { return b.*field; }));
@@ -177,18 +184,18 @@ void write_checkpoint(const std::filesystem::path& path, const dem::Checkpoint& 
     write_vectors(f, "/walls/velocity", wall_velocity);
     f.write("/walls/normal_force", normal_force);
     f.write("/walls/filtered_force", filtered_force);
-    write_vectors(f, "/walls/shear", c.wall_shear);
-    write_pairs(f, "/lists/spheres", c.sphere_pairs);
-    write_pairs(f, "/lists/members", c.member_pairs);
+    write_vectors(f, "/walls/shear", st.history.walls);
+    write_pairs(f, "/lists/spheres", c.sphere_pairs, st.history.sphere_pairs);
+    write_pairs(f, "/lists/members", c.member_pairs, st.history.member_pairs);
     write_vectors(f, "/lists/reference_position", c.reference_position);
-    f.write("/retired", c.retired);
-    if (!c.still_time.empty()) {  // sleeping soil: only then, so files without it stay as they were
-      f.write("/sleep/asleep", c.asleep);
-      f.write("/sleep/still_time", c.still_time);
-      write_vectors(f, "/sleep/still_anchor", c.still_anchor);
-      f.write("/sleep/tally", std::vector<double>{static_cast<double>(c.sleep.fell_asleep),
-                                                  static_cast<double>(c.sleep.woke),
-                                                  static_cast<double>(c.sleep.checks), c.sleep.awake_fraction_sum});
+    const dem::SleepClocks& sleep = st.sleep;
+    if (!sleep.still_time.empty()) {  // sleeping soil: only then
+      f.write("/sleep/still_time", sleep.still_time);
+      write_vectors(f, "/sleep/still_anchor", sleep.anchor);
+      f.write("/sleep/tally", std::vector<double>{static_cast<double>(sleep.tally.fell_asleep),
+                                                  static_cast<double>(sleep.tally.woke),
+                                                  static_cast<double>(sleep.tally.checks),
+                                                  sleep.tally.awake_fraction_sum});
     }
     for (const auto& [name, values] : extras) f.write("/extras/" + name, values);
     f.write_attribute("/", "fingerprint", fingerprint);
@@ -210,8 +217,9 @@ void write_checkpoint(const std::filesystem::path& path, const dem::Checkpoint& 
 LoadedCheckpoint read_checkpoint(const std::filesystem::path& path, const std::string& fingerprint) {
   const Reader in(path);
   const Hdf5File& f = in.file();
-  if (!f.has_attribute("/", "format") || in.attribute<std::string>("format") != kFormat)
-    in.fail("no format attribute '" + std::string(kFormat) + "'");
+  if (!f.has_attribute("/", "format")) in.fail("no format attribute '" + std::string(kFormat) + "'");
+  const std::string format = in.attribute<std::string>("format");
+  if (format != kFormat) in.fail("its format is '" + format + "', this build reads '" + kFormat + "'");
   const std::string stored = in.attribute<std::string>("fingerprint");
   if (stored != fingerprint)
     throw CheckpointError(path.string() + ": checkpoint of another run: its fingerprint is '" + stored +
@@ -229,6 +237,14 @@ LoadedCheckpoint read_checkpoint(const std::filesystem::path& path, const std::s
     st.*field = in.vectors(std::string("/particles/") + name, particles);
     particles = (st.*field).size();
   }
+  const std::vector<std::uint8_t> motion = in.values<std::uint8_t>("/particles/motion", particles);
+  st.motion.resize(motion.size());
+  for (std::size_t i = 0; i < motion.size(); ++i) {
+    if (motion[i] > static_cast<std::uint8_t>(dem::Motion::kRetired))
+      in.fail("particle " + std::to_string(i) + " has motion code " + std::to_string(motion[i]));
+    st.motion[i] = static_cast<dem::Motion>(motion[i]);
+  }
+  st.contact_inv_mass.assign(motion.size(), 0.0);  // from the scene, when a World loads it
   std::optional<std::size_t> rows;
   for (const auto& [name, field] : kBodyVectors) {
     const std::vector<dem::Vec3> v = in.vectors(std::string("/bodies/") + name, rows);
@@ -255,18 +271,17 @@ LoadedCheckpoint read_checkpoint(const std::filesystem::path& path, const std::s
   for (std::size_t w = 0; w < walls; ++w)
     st.walls[w] = {wall_point[w], wall_velocity[w], normal_force[w], filtered_force[w]};
   c.sphere_count = static_cast<int>(in.attribute<std::int64_t>("sphere_count"));
-  c.wall_shear = in.vectors("/walls/shear", std::nullopt);
-  c.sphere_pairs = in.pairs("/lists/spheres");
-  c.member_pairs = in.pairs("/lists/members");
+  st.history.walls = in.vectors("/walls/shear", std::nullopt);
+  c.sphere_pairs = in.pairs("/lists/spheres", st.history.sphere_pairs);
+  c.member_pairs = in.pairs("/lists/members", st.history.member_pairs);
   c.reference_position = in.vectors("/lists/reference_position", std::nullopt);
-  c.retired = in.values<std::int32_t>("/retired", std::nullopt);
   if (f.has("/sleep")) {
-    c.asleep = in.values<std::int32_t>("/sleep/asleep", std::nullopt);
-    c.still_time = in.values<double>("/sleep/still_time", std::nullopt);
-    c.still_anchor = in.vectors("/sleep/still_anchor", c.still_time.size());
+    dem::SleepClocks& sleep = st.sleep;
+    sleep.still_time = in.values<double>("/sleep/still_time", std::nullopt);
+    sleep.anchor = in.vectors("/sleep/still_anchor", sleep.still_time.size());
     const std::vector<double> tally = in.values<double>("/sleep/tally", 4);
-    c.sleep = {static_cast<std::int64_t>(tally[0]), static_cast<std::int64_t>(tally[1]),
-               static_cast<std::int64_t>(tally[2]), tally[3]};
+    sleep.tally = {static_cast<std::int64_t>(tally[0]), static_cast<std::int64_t>(tally[1]),
+                   static_cast<std::int64_t>(tally[2]), tally[3]};
   }
   st.time = in.attribute<double>("time");
   st.step = in.attribute<std::int64_t>("step");

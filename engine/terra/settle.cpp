@@ -29,7 +29,7 @@ Sample sample(const dem::World& world, double servo_tolerance) {
   int free_count = 0;
   double max_speed = 0.0;
   for (int i = 0; i < sc.sphere_count; ++i) {
-    if (sc.frozen[i]) continue;
+    if (dem::held(world.state().motion[i])) continue;
     ++free_count;
     max_speed = std::max(max_speed, st.velocity[i].norm());
   }
@@ -50,7 +50,7 @@ SettleReport settle(dem::World& world, const SettleCriterion& c) {
   double mass = 0.0, diameter = 0.0;
   int free_count = 0;
   for (int i = 0; i < sc.sphere_count; ++i) {
-    if (sc.frozen[i]) continue;
+    if (dem::held(world.state().motion[i])) continue;
     mass += sc.mass[i];
     diameter += 2.0 * sc.radius[i];
     ++free_count;

@@ -34,9 +34,10 @@ std::string xml_escaped(const std::string& text) {
   return out;
 }
 
-ParticleKind kind_of(const dem::Scene& scene, int i) {
+ParticleKind kind_of(const dem::Scene& scene, const dem::State& state, int i) {
   if (scene.body[i] >= 0) return ParticleKind::wheel_member;
-  return scene.frozen[i] == dem::kFrozen ? ParticleKind::frozen : ParticleKind::free_soil;  // asleep: soil
+  const dem::Motion m = state.motion[i];  // asleep: soil
+  return m == dem::Motion::kFrozen || m == dem::Motion::kRetired ? ParticleKind::frozen : ParticleKind::free_soil;
 }
 
 std::vector<double> flattened(const std::vector<dem::Vec3>& vectors) {
@@ -51,7 +52,7 @@ std::size_t write_snapshot_h5(const std::filesystem::path& path, const dem::Scen
                               const dem::State& state, double time,
                               const SnapshotOptions& options) {
   const std::size_t n = state.position.size();
-  if (scene.radius.size() != n || state.velocity.size() != n) {
+  if (scene.radius.size() != n || state.velocity.size() != n || state.motion.size() != n) {
     throw std::runtime_error("write_snapshot(" + path.string() + "): scene has " +
                              std::to_string(scene.radius.size()) + " particles, state " +
                              std::to_string(n) + " positions and " +
@@ -60,7 +61,7 @@ std::size_t write_snapshot_h5(const std::filesystem::path& path, const dem::Scen
   std::vector<std::int32_t> kind(n);
   std::vector<double> speed(n), elevation(n);
   for (std::size_t i = 0; i < n; ++i) {
-    kind[i] = static_cast<std::int32_t>(kind_of(scene, static_cast<int>(i)));
+    kind[i] = static_cast<std::int32_t>(kind_of(scene, state, static_cast<int>(i)));
     speed[i] = state.velocity[i].norm();
     elevation[i] = state.position[i].z();
   }

@@ -34,7 +34,7 @@ std::vector<dem::SphereDesc> spheres_of(const dem::World& world) {
   const dem::State& st = world.state();
   std::vector<dem::SphereDesc> out(sc.sphere_count);
   for (int i = 0; i < sc.sphere_count; ++i)
-    out[i] = {st.position[i], st.velocity[i], st.spin[i], sc.radius[i], sc.material[i], sc.frozen[i] != 0};
+    out[i] = {st.position[i], st.velocity[i], st.spin[i], sc.radius[i], sc.material[i], dem::held(st.motion[i])};
   return out;
 }
 

@@ -79,7 +79,7 @@ TEST_CASE("a World that loads a checkpoint ends bit-identical to one that never 
 
   // what the run went through, so the test means what it says
   CHECK(straight.retired_count() == 2);
-  CHECK(half.retired.size() == 1);
+  CHECK(std::count(half.state.motion.begin(), half.state.motion.end(), dem::Motion::kRetired) == 1);
   CHECK(straight.neighbors().builds > half.list_builds);  // rebuilt after the checkpoint
   CHECK(straight.state().walls[0].filtered_force > 0.0);  // the servo felt the spheres
   CHECK(straight.state().bodies[0].contacts > 0);
@@ -115,13 +115,14 @@ TEST_CASE("a checkpoint carries the contact history, and the result depends on i
     for (const Vec3& s : shear) count += s.squaredNorm() > 0.0;
     return count;
   };
-  CHECK(nonzero(c.sphere_pairs.shear) > 10);
-  CHECK(nonzero(c.member_pairs.shear) > 0);
-  CHECK(nonzero(c.wall_shear) > 0);
+  CHECK(nonzero(c.state.history.sphere_pairs) > 10);
+  CHECK(nonzero(c.state.history.member_pairs) > 0);
+  CHECK(nonzero(c.state.history.walls) > 0);
   REQUIRE(world.run(200).ok());
 
   dem::Checkpoint forgetful = c;
-  for (auto* shear : {&forgetful.sphere_pairs.shear, &forgetful.member_pairs.shear, &forgetful.wall_shear})
+  dem::ContactHistory& h = forgetful.state.history;
+  for (auto* shear : {&h.sphere_pairs, &h.member_pairs, &h.walls})
     for (Vec3& s : *shear) s.setZero();
   dem::World exact = controlled(desc), amnesiac = controlled(desc);
   exact.load_checkpoint(c);
@@ -152,8 +153,13 @@ TEST_CASE("a checkpoint of another scene is refused", "[engine][checkpoint]") {
   CHECK_THROWS_AS(world.load_checkpoint(scrambled), dem::SceneError);
   scrambled = c;
   int floor = 0;
-  while (!world.scene().frozen[floor]) ++floor;
-  scrambled.retired.push_back(floor);  // frozen from the start: it cannot retire
+  while (!world.scene().frozen_in_description(floor)) ++floor;
+  scrambled.state.motion[floor] = dem::Motion::kRetired;  // frozen from the start: it cannot retire
+  CHECK_THROWS_AS(world.load_checkpoint(scrambled), dem::SceneError);
+  scrambled = c;
+  int free_sphere = 0;
+  while (world.scene().frozen_in_description(free_sphere)) ++free_sphere;
+  scrambled.state.motion[free_sphere] = dem::Motion::kFrozen;  // only the description freezes
   CHECK_THROWS_AS(world.load_checkpoint(scrambled), dem::SceneError);
   world.load_checkpoint(c);  // a refused load changed nothing
   CHECK(world.state_hash() == dem::World(busy_scene(), 1).state_hash());

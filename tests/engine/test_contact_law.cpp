@@ -152,7 +152,7 @@ TEST_CASE("sjkr cohesion pulls with kc times the lens-circle area", "[engine][co
   const double overlap = ri + rj - r;
   const double r_eff = ri * rj / (ri + rj);
   const double hertz = law.kn * std::sqrt(r_eff * overlap) * overlap;
-  int free_index = world.scene().frozen[0] ? 1 : 0;
+  int free_index = world.state().motion[0] == dem::Motion::kFrozen ? 1 : 0;
   CHECK(world.state().force[free_index].z() == Approx(hertz - law.kc * area).epsilon(1e-12));
   CHECK(dem::law::sjkr_contact_area(r, ri, rj) == Approx(area).epsilon(1e-12));
   // switched off, the same scene has no cohesion

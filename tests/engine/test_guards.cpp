@@ -78,7 +78,7 @@ TEST_CASE("with retire_escaped, a sphere leaving the domain is frozen and the ru
   const int runaway = world.state().position[0].x() > 0.05 ? 0 : 1;
   REQUIRE(world.run(1000).ok());
   CHECK(world.retired_count() == 1);
-  CHECK(world.scene().frozen[runaway] == 1);
+  CHECK(world.state().motion[runaway] == dem::Motion::kRetired);
   CHECK(world.state().velocity[runaway].norm() == 0.0);
   const double x_retired = world.state().position[runaway].x();
   CHECK(x_retired > 0.1);
@@ -145,7 +145,8 @@ TEST_CASE("a sphere retired while touching a frozen or retired sphere stays fini
   CHECK(all_finite(world));
   for (int i = 0; i < 3; ++i) {
     if (i == witness) continue;
-    CHECK(world.scene().frozen[i] == 1);
+    const bool frozen = world.scene().frozen_in_description(i);
+    CHECK(world.state().motion[i] == (frozen ? dem::Motion::kFrozen : dem::Motion::kRetired));
     CHECK(world.state().velocity[i].norm() == 0.0);  // frozen: neither NaN nor moving
     CHECK(world.state().spin[i].norm() == 0.0);
   }

@@ -130,6 +130,7 @@ TEST_CASE("the sphere list holds every pair within reach once, and none of two h
   const dem::World world(d, 2);
   const dem::Scene& sc = world.scene();
   const dem::NeighborSearch& nb = world.neighbors();
+  const dem::State& st = world.state();
   const int n = sc.sphere_count;
   std::vector<std::pair<int, int>> listed, expected;
   const dem::PairList& list = nb.sphere_pairs;
@@ -143,7 +144,7 @@ TEST_CASE("the sphere list holds every pair within reach once, and none of two h
   std::vector<bool> paired(n, false);
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j) {
-      if (sc.frozen[i] && sc.frozen[j]) continue;
+      if (dem::held(st.motion[i]) && dem::held(st.motion[j])) continue;
       const double reach = sc.radius[i] + sc.numerics.skin + sc.radius[j];
       if (nb.wrap.distance_sq(world.state().position[i], world.state().position[j]) < reach * reach) {
         expected.emplace_back(i, j);
@@ -155,7 +156,7 @@ TEST_CASE("the sphere list holds every pair within reach once, and none of two h
   // the active spheres: every free one, and the held ones with a pair
   std::vector<int> active;
   for (int i = 0; i < n; ++i)
-    if (!sc.frozen[i] || paired[i]) active.push_back(i);
+    if (!dem::held(st.motion[i]) || paired[i]) active.push_back(i);
   CHECK(nb.active_spheres == active);
   CHECK(active.size() < static_cast<size_t>(n));
 }

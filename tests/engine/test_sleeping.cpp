@@ -47,7 +47,7 @@ dem::SceneDesc bed_scene(bool sleeping) {
 int free_count(const dem::World& w) {
   const dem::Scene& sc = w.scene();
   int n = 0;
-  for (int i = 0; i < sc.sphere_count; ++i) n += sc.frozen[i] == 0 || sc.frozen[i] == dem::kAsleep;
+  for (int i = 0; i < sc.sphere_count; ++i) n += w.state().motion[i] == dem::Motion::kFree || w.state().motion[i] == dem::Motion::kAsleep;
   return n;
 }
 
@@ -76,7 +76,7 @@ TEST_CASE("a settled bed falls asleep where it lies and stays there", "[engine][
   REQUIRE(asleep.run(5000).ok());
   int unmoved = 0;
   for (int i = 0; i < n; ++i)
-    unmoved += asleep.scene().frozen[i] == dem::kAsleep && asleep.state().position[i] == before[i];
+    unmoved += asleep.state().motion[i] == dem::Motion::kAsleep && asleep.state().position[i] == before[i];
   CHECK(unmoved == asleep.asleep_count());
   CHECK(asleep.asleep_count() >= 50);
 }
@@ -97,10 +97,10 @@ TEST_CASE("a body moving into a sleeping bed wakes the grains in its reach, and 
   const double reach = sc.bodies[0].reach + sc.numerics.sleeping.wake_distance;
   int in_reach = 0, in_reach_awake = 0, moved = 0;
   for (int i = 0; i < sc.sphere_count; ++i) {
-    if (sc.frozen[i] == dem::kFrozen) continue;
+    if (world.state().motion[i] == dem::Motion::kFrozen) continue;
     if ((world.state().position[i] - centre).norm() < reach + sc.radius[i]) {
       ++in_reach;
-      in_reach_awake += sc.frozen[i] == 0;
+      in_reach_awake += world.state().motion[i] == dem::Motion::kFree;
     }
     moved += (world.state().position[i] - before[i]).norm() > 1e-4;
   }
@@ -125,9 +125,9 @@ TEST_CASE("sleeping off, or on with nothing ever still, steps exactly as before"
   CHECK(on_world.neighbors().builds == off_world.neighbors().builds);
   CHECK(on_world.state().position == off_world.state().position);
   CHECK(on_world.state().velocity == off_world.state().velocity);
-  CHECK(on_world.neighbors().sphere_pairs.shear == off_world.neighbors().sphere_pairs.shear);
+  CHECK(on_world.state().history.sphere_pairs == off_world.state().history.sphere_pairs);
   CHECK(off_world.sleep_tally().checks == 0);
-  CHECK(off_world.save_checkpoint().still_time.empty());
+  CHECK(off_world.save_checkpoint().state.sleep.still_time.empty());
 }
 
 TEST_CASE("a checkpoint with sleepers resumes bit for bit", "[engine][sleeping][checkpoint]") {
@@ -138,13 +138,16 @@ TEST_CASE("a checkpoint with sleepers resumes bit for bit", "[engine][sleeping][
   straight.state().bodies[0].velocity = Vec3(0, 0, -0.3);
   REQUIRE(straight.run(200).ok());  // the bar moving, not yet touching
   const dem::Checkpoint c = straight.save_checkpoint();
-  REQUIRE(c.asleep.size() >= 15);
+  const auto asleep_in = [](const dem::Checkpoint& k) {
+    return static_cast<int>(std::count(k.state.motion.begin(), k.state.motion.end(), dem::Motion::kAsleep));
+  };
+  REQUIRE(asleep_in(c) >= 15);
   REQUIRE(straight.run(600).ok());  // it wakes grains after the checkpoint
-  CHECK(straight.sleep_tally().woke > c.sleep.woke);
+  CHECK(straight.sleep_tally().woke > c.state.sleep.tally.woke);
 
   dem::World resumed(desc, threads);
   resumed.load_checkpoint(c);
-  CHECK(resumed.asleep_count() == static_cast<int>(c.asleep.size()));
+  CHECK(resumed.asleep_count() == asleep_in(c));
   REQUIRE(resumed.run(600).ok());
   CHECK(resumed.state_hash() == straight.state_hash());
   CHECK(resumed.sleep_tally().woke == straight.sleep_tally().woke);
@@ -152,7 +155,8 @@ TEST_CASE("a checkpoint with sleepers resumes bit for bit", "[engine][sleeping][
 
   SECTION("and a checkpoint that forgot its sleepers does not") {
     dem::Checkpoint forgetful = c;
-    forgetful.asleep.clear();
+    for (dem::Motion& m : forgetful.state.motion)
+      if (m == dem::Motion::kAsleep) m = dem::Motion::kFree;
     dem::World amnesiac(desc, 1);
     amnesiac.load_checkpoint(forgetful);
     REQUIRE(amnesiac.run(600).ok());
@@ -160,7 +164,7 @@ TEST_CASE("a checkpoint with sleepers resumes bit for bit", "[engine][sleeping][
   }
   SECTION("a checkpoint putting a frozen sphere to sleep is refused") {
     dem::Checkpoint bad = c;
-    bad.asleep.insert(bad.asleep.begin(), 0);  // sphere 0 is the floor's
+    bad.state.motion[0] = dem::Motion::kAsleep;  // sphere 0 is the floor's
     dem::World other(desc, 1);
     CHECK_THROWS_AS(other.load_checkpoint(bad), dem::SceneError);
   }
@@ -194,15 +198,16 @@ TEST_CASE("a grain sleeps when it goes nowhere, however it jitters or spins, and
   dem::World world(lone_grains(false), 1);
   // grain 0 rattles: +-50 mm/s, five times the still speed, reversing every 1 ms
   for (int block = 0; block < 40; ++block) {
-    if (world.scene().frozen[0] == 0) world.state().velocity[0] = Vec3((block % 2 ? -0.05 : 0.05), 0, 0);
+    if (world.state().motion[0] == dem::Motion::kFree) world.state().velocity[0] = Vec3((block % 2 ? -0.05 : 0.05), 0, 0);
     REQUIRE(world.run(100).ok());
   }  // 40 ms: four still times
-  const auto& frozen = world.scene().frozen;
-  CHECK(frozen[0] == dem::kAsleep);  // 0.05 mm back and forth: in place
-  CHECK(frozen[1] == 0);             // 0.8 mm in 40 ms
-  CHECK(frozen[2] == dem::kAsleep);  // 0.05 mm per still time
-  CHECK(frozen[3] == dem::kAsleep);  // spin is not motion
-  CHECK(frozen[4] == dem::kAsleep);
+  const auto& motion = world.state().motion;
+  using dem::Motion;
+  CHECK(motion[0] == Motion::kAsleep);  // 0.05 mm back and forth: in place
+  CHECK(motion[1] == Motion::kFree);    // 0.8 mm in 40 ms
+  CHECK(motion[2] == Motion::kAsleep);  // 0.05 mm per still time
+  CHECK(motion[3] == Motion::kAsleep);  // spin is not motion
+  CHECK(motion[4] == Motion::kAsleep);
   CHECK(world.state().velocity[2] == Vec3::Zero());
   CHECK(world.state().spin[3] == Vec3::Zero());
 }
@@ -213,7 +218,7 @@ TEST_CASE("a settled start puts the slow grains to sleep at the first check", "[
   REQUIRE(fresh.run(1).ok());
   // slower than still_speed: grains 0, 2 (5 mm/s), 3 and 4; grain 1 (20 mm/s) is not
   CHECK(settled.asleep_count() == 4);
-  CHECK(settled.scene().frozen[1] == 0);
+  CHECK(settled.state().motion[1] == dem::Motion::kFree);
   CHECK(fresh.asleep_count() == 0);
   REQUIRE(fresh.run(1200).ok());  // 12 ms: past still_time, the same four sleep
   CHECK(fresh.asleep_count() == 4);
