@@ -37,6 +37,8 @@ find_package(HDF5 1.10 REQUIRED COMPONENTS C)
 find_package(Catch2 2.13 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+# Google Highway: the vectorised contact evaluator, one binary for every x86 SIMD level
+find_package(hwy 1.0 REQUIRED)
 
 include(GitVersion)
 

@@ -4,7 +4,11 @@ target_compile_options(wheelsoil_options INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   $<$<BOOL:${WHEELSOIL_WERROR}>:-Werror>
   # sqrt without the errno branch; unlike -ffast-math it keeps IEEE results and isfinite()
-  -fno-math-errno)
+  -fno-math-errno
+  # no fused multiply-add: a * b + c rounds twice everywhere, so the vectorised contact
+  # evaluator (AVX2/AVX-512 targets, which have FMA) gives the scalar reference's bits,
+  # and so does -march=native
+  -ffp-contract=off)
 
 if(WHEELSOIL_NATIVE)
   target_compile_options(wheelsoil_options INTERFACE -march=native)

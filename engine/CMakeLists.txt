@@ -5,13 +5,14 @@ add_library(dem STATIC
   dem/neighbors.cpp
   dem/bodies.cpp
   dem/forces.cpp
+  dem/contact_batch.cpp
   dem/integrate.cpp
   dem/guards.cpp
   dem/sleeping.cpp
   dem/world.cpp
 )
 target_include_directories(dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dem PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE wheelsoil_options)
+target_link_libraries(dem PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE hwy::hwy wheelsoil_options)
 
 # terra: the wheel-soil scenes, ordinary users of the dem API (PAPER.md §3-6).
 add_library(terra STATIC

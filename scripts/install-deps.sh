@@ -7,6 +7,9 @@ packages=(
   build-essential cmake pkg-config git
   libeigen3-dev libsqlite3-dev sqlite3 libyaml-cpp-dev libhdf5-dev
   catch2 libcli11-dev libfmt-dev python3
+  # Google Highway: SIMD with runtime dispatch (the contact evaluator uses AVX-512 where
+  # the CPU has it and SSE4 where not, from one portable binary)
+  libhwy-dev
   # campaign plot: gnuplot-nox has the pngcairo and svg terminals without X or Qt
   # (gnuplot-qt and gnuplot-x11 pull in a GUI stack); DejaVu is the figures' font
   gnuplot-nox fonts-dejavu-core

@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
   double settle_time = 1.0, dt = 3e-5;
   unsigned seed = 1;
   double skin = 0.0;
-  std::string bed_cache;
+  std::string bed_cache, kernel = "vector", simd;
   app.add_option("--particles", particles, "number of soil spheres")->check(CLI::PositiveNumber);
   app.add_option("--steps", steps, "timed steps")->check(CLI::PositiveNumber);
   app.add_option("--threads", threads, "OpenMP threads")->check(CLI::PositiveNumber);
@@ -34,10 +34,17 @@ int main(int argc, char** argv) {
   app.add_option("--dt", dt, "time step, s");
   app.add_option("--seed", seed, "random seed of the pour");
   app.add_option("--skin", skin, "Verlet skin, m (0: the engine's default)");
+  app.add_option("--kernel", kernel, "contact evaluator: vector (SIMD, the default) or scalar (the reference)")
+      ->check(CLI::IsMember({"vector", "scalar"}));
+  app.add_option("--simd", simd, "best SIMD target the vector kernel may use (AVX3, AVX2, SSE4, SSSE3, EMU128)");
   app.add_option("--bed-cache", bed_cache,
                  "HDF5 file of the settled spheres: read if it matches, else written after settling");
   CLI11_PARSE(app, argc, argv);
 
+  if (!simd.empty() && !dem::limit_simd_target(simd.c_str())) {
+    fmt::print(stderr, "dem_bench: unknown SIMD target '{}'\n", simd);
+    return 2;
+  }
   terra::LatticePourParams pour;
   pour.side_x = pour.side_y = 0.1;
   pour.particles = particles;
@@ -46,6 +53,7 @@ int main(int argc, char** argv) {
   const double rss_before = bench::resident_megabytes();
   dem::SceneDesc desc = terra::lattice_pour(pour);
   desc.numerics.skin = skin;
+  desc.numerics.contact_kernel = kernel == "scalar" ? dem::ContactKernel::kScalar : dem::ContactKernel::kVector;
   auto world = std::make_unique<dem::World>(desc, threads);
 
   // pour and settle, untimed (or take the settled spheres from the cache)
@@ -111,7 +119,8 @@ int main(int argc, char** argv) {
   const double mean_contacts = contact_sum / timed_steps;
   const double rate = particles * timed_steps / wall;
 
-  fmt::print("threads: {}, skin {:.2g} m\n", threads, w.scene().numerics.skin);
+  fmt::print("threads: {}, skin {:.2g} m, contact kernel {}{}\n", threads, w.scene().numerics.skin, kernel,
+             kernel == "vector" ? fmt::format(" ({})", dem::simd_target_name()) : "");
   fmt::print("steps: {} in {:.3f} s wall ({:.1f} steps/s)\n", steps, wall, timed_steps / wall);
   fmt::print("contacts per step: {:.0f} ({:.2f} per particle); neighbour pairs: {}\n", mean_contacts,
              2.0 * mean_contacts / particles, w.neighbors().sphere_pairs.pair_count());

@@ -5,13 +5,17 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
 #include <utility>
 
+#include "dem/contact_batch.hpp"
 #include "dem/contact_law.hpp"
 
 namespace dem {
 
 namespace {
+
+using Lanes = law::ScalarLanes;
 
 // Per-thread tallies, combined in thread order (deterministic).
 struct Tally {
@@ -37,8 +41,20 @@ struct Tally {
   }
 };
 
-// Raw pointers into the scene and state for the contact loop: the compiler can
-// keep them in registers (through std::vector it reloads them after every store).
+DEM_KERNEL law::V3<double> lanes(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+DEM_KERNEL void add_to(Vec3& a, const law::V3<double>& b) {
+  a.x() += b.x;
+  a.y() += b.y;
+  a.z() += b.z;
+}
+DEM_KERNEL void subtract_from(Vec3& a, const law::V3<double>& b) {
+  a.x() -= b.x;
+  a.y() -= b.y;
+  a.z() -= b.z;
+}
+
+// Raw pointers into the scene and state for the contact loops: the compiler can keep
+// them in registers (through std::vector it reloads them after every store).
 struct ContactView {
   const Vec3* __restrict position;
   const Vec3* __restrict velocity;
@@ -46,7 +62,7 @@ struct ContactView {
   const double* __restrict radius;
   const double* __restrict guard_radius;
   const int* __restrict material;
-  const double* __restrict contact_inv_mass;
+  const double* __restrict inv_mass;
   const PairCoefficients* __restrict pairs;
   const Vec3* __restrict image_shift;
   int material_count;
@@ -55,167 +71,194 @@ struct ContactView {
   ContactView(const Scene& sc, const State& st, const PeriodicWrap& w)
       : position(st.position.data()), velocity(st.velocity.data()), spin(st.spin.data()),
         radius(sc.radius.data()), guard_radius(sc.guard_radius.data()), material(sc.material.data()),
-        contact_inv_mass(st.contact_inv_mass.data()), pairs(sc.pairs.data()),
-        image_shift(w.image_shift.data()), material_count(sc.material_count), dt(sc.numerics.dt) {}
+        inv_mass(st.contact_inv_mass.data()), pairs(sc.pairs.data()), image_shift(w.image_shift.data()),
+        material_count(sc.material_count), dt(sc.numerics.dt) {}
+
+  DEM_KERNEL law::Side<Lanes> side(int p) const {
+    return {lanes(position[p]), lanes(velocity[p]), lanes(spin[p]), radius[p], inv_mass[p], guard_radius[p]};
+  }
+  // what the touching test needs (law::pair_geometry): position, radius, 1/m
+  DEM_KERNEL law::Side<Lanes> contact_side(int p) const {
+    law::Side<Lanes> s;
+    s.x = lanes(position[p]);
+    s.radius = radius[p];
+    s.inv_mass = inv_mass[p];
+    return s;
+  }
+  DEM_KERNEL int coefficient_index(int mi, int mj) const { return mi * material_count + mj; }
+  DEM_KERNEL law::Coefficients<Lanes> coefficients(int mi, int mj) const {
+    const PairCoefficients& c = pairs[coefficient_index(mi, mj)];
+    return {c.kn, c.kt, c.damp_n, c.damp_t, c.mu_c, c.mu_r, c.kc};
+  }
+  // the same arrays as the vectorised evaluator reads them
+  ContactArrays arrays() const {
+    ContactArrays a;
+    a.position = position->data();
+    a.velocity = velocity->data();
+    a.spin = spin->data();
+    a.radius = radius;
+    a.inv_mass = inv_mass;
+    a.guard_radius = guard_radius;
+    a.material = material;
+    a.material_count = material_count;
+    a.coefficients = &pairs->kn;
+    a.image_shift = image_shift->data();
+    a.dt = dt;
+    return a;
+  }
+};
+static_assert(sizeof(PairCoefficients) == kCoefficientFields * sizeof(double));
+static_assert(sizeof(Vec3) == 3 * sizeof(double));
+// Where the pairs of one block of rows put their forces: the row particle's straight into
+// row_f / row_t (one row, one thread), the partner's into the thread's own buffer.
+struct Sinks {
+  Vec3* buf_f;
+  Vec3* buf_t;
+  Vec3* row_f;
+  Vec3* row_t;
+};
+
+// The rows of a pair list a thread evaluates: `visit` lists them (null: rows begin..end).
+struct RowRange {
+  const int* visit;
+  int begin, end;
+  int row(int v) const { return visit ? visit[v] : v; }
 };
 
 template <bool kCohesion, bool kRolling, bool kRestitution, bool kPeriodic>
 struct Kernel {
-  struct Dashpots {
-    double normal, tangential;
-  };
-  // eqs. 1 and 3: gamma = c m* sqrt(R* d) (the paper's form), or c(e) sqrt(m* k sqrt(R* d))
-  // when the damping comes from a coefficient of restitution
-  DEM_KERNEL static Dashpots dashpots(const PairCoefficients& c, double m_eff, double p, double kn_p,
-                                      double kt_p) {
-    if constexpr (kRestitution) {
-      return {c.damp_n * std::sqrt(m_eff * kn_p), c.damp_t * std::sqrt(m_eff * kt_p)};
-    } else {
-      return {c.damp_n * m_eff * p, c.damp_t * m_eff * p};
-    }
+  static constexpr unsigned kBits = (kCohesion ? 1u : 0u) | (kRolling ? 2u : 0u) | (kRestitution ? 4u : 0u) |
+                                    (kPeriodic ? 8u : 0u);
+
+  // A touching pair's forces, summed in list order (the order fixes the bits).
+  DEM_KERNEL static void accumulate(const Sinks& s, int i, int j, const law::V3<double>& f,
+                                    const law::V3<double>& t_i, const law::V3<double>& t_j, double ratio,
+                                    Vec3& fi, Vec3& ti, Tally& tally) {
+    add_to(fi, f);
+    add_to(ti, t_i);
+    subtract_from(s.buf_f[j], f);
+    add_to(s.buf_t[j], t_j);
+    tally.note(ratio, i, j);
   }
 
-  // Contact between particle i and sphere j (eqs. 1-6). Returns false when apart
-  // (and drops the history). f_i is the force on i; j gets -f_i.
-  DEM_KERNEL static bool pair(const ContactView& cv, int i, int j, std::uint8_t image,
-                              Vec3& shear, bool advance, Vec3& f_i, Vec3& t_i, Vec3& t_j,
-                              double& overlap_ratio) {
-    Vec3 dx = cv.position[i] - cv.position[j];
-    if constexpr (kPeriodic) dx += cv.image_shift[image];
-    const double ri = cv.radius[i], rj = cv.radius[j];
-    const double rsum = ri + rj;
-    const double r2 = dx.squaredNorm();
-    if (r2 >= rsum * rsum) {
-      shear.setZero();  // the history is dropped when the spheres separate
-      return false;
-    }
-    // Two infinitely heavy spheres (1/mi + 1/mj = 0) exert nothing on each other. The
-    // lists never pair two frozen spheres at a build, but a sphere retired since (World::
-    // retire) stays listed against the frozen or retired spheres it touches until the
-    // next one, and m* = inf, R* = 0 * inf would make its force NaN.
-    const double inv_mass_sum = cv.contact_inv_mass[i] + cv.contact_inv_mass[j];
-    if (inv_mass_sum == 0.0) {
-      shear.setZero();
-      return false;
-    }
-    const double r = std::sqrt(r2);
-    const double inv_r = 1.0 / r;
-    const Vec3 n = dx * inv_r;
-    const double d = rsum - r;
-    // R* = ri rj / rsum and m* = 1 / (1/mi + 1/mj) from a single division
-    const double inv_both = 1.0 / (rsum * inv_mass_sum);
-    const double r_eff = ri * rj * inv_mass_sum * inv_both;
-    const double m_eff = rsum * inv_both;
-    const double p = std::sqrt(r_eff * d);
-    const PairCoefficients& c = cv.pairs[cv.material[i] * cv.material_count + cv.material[j]];
-    const double kn_p = c.kn * p, kt_p = c.kt * p;
-    const auto [gamma_n, gamma_t] = dashpots(c, m_eff, p, kn_p, kt_p);
-    const Vec3 v_rel = cv.velocity[i] - cv.velocity[j];
-    const double v_n = v_rel.dot(n);
-    const double f_elastic = kn_p * d;
-    const double f_n = law::hertz_normal(kn_p, gamma_n, d, v_n);
-    // contact-point velocity uses the lever R - d/2 for each sphere (§1b)
-    const double lever_i = ri - 0.5 * d, lever_j = rj - 0.5 * d;
-    const Vec3 v_t = v_rel - v_n * n - (lever_i * cv.spin[i] + lever_j * cv.spin[j]).cross(n);
-    const Vec3 f_t =
-        law::tangential_history(shear, v_t, n, kt_p, gamma_t, c.mu_c, f_n, cv.dt, advance);
-    f_i = f_n * n + f_t;
-    if constexpr (kCohesion) {
-      // eq. 5 lens area, with 1/r^2 from the reciprocal already at hand
-      const double area = -0.25 * kPi * (r - rsum) * (r + ri - rj) * (r - ri + rj) * (r + rsum) *
-                          inv_r * inv_r;
-      f_i -= (c.kc * area) * n;
-    }
-    const Vec3 n_x_ft = n.cross(f_t);
-    t_i = -lever_i * n_x_ft;
-    t_j = -lever_j * n_x_ft;
-    if constexpr (kRolling) {
-      const Vec3 t_roll =
-          law::cdt_rolling_torque(cv.spin[i] - cv.spin[j], n, c.mu_r, f_elastic, r_eff);
-      t_i += t_roll;
-      t_j -= t_roll;
-    }
-    overlap_ratio = d / std::min(cv.guard_radius[i], cv.guard_radius[j]);
-    return true;
+  DEM_KERNEL static void close_row(const Scene& sc, const Sinks& s, int i, const Vec3& fi, const Vec3& ti,
+                                   int touching_before, Tally& tally) {
+    s.row_f[i] += fi;
+    s.row_t[i] += ti;
+    if (sc.body[i] >= 0) tally.body_contacts[sc.body[i]] += tally.contacts - touching_before;
   }
 
-  // Rows of a pair list: the row particle takes its force directly (one row, one
-  // thread), partners accumulate into the thread's own buffer. `visit` lists the rows
-  // to evaluate (null: rows begin..end); positions begin..end index into it.
-  static void rows(const Scene& sc, const ContactView& cv, const PairList& list, std::vector<Vec3>& history, bool advance,
-                   Vec3* buf_f, Vec3* buf_t, Vec3* row_f, Vec3* row_t, const int* visit, int begin,
-                   int end, Tally& tally) {
-    const int* __restrict partner = list.partner.data();
-    const int* __restrict offsets = list.offsets.data();
-    const std::uint8_t* __restrict image = list.image.data();
-    Vec3* __restrict shear = history.data();
-    for (int v = begin; v < end; ++v) {
-      const int r = visit ? visit[v] : v;
+  // The scalar reference: one contact per evaluation, in list order.
+  static void rows_scalar(const Scene& sc, const ContactView& cv, const PairList& list, Vec3* history,
+                          bool advance, const Sinks& s, RowRange range, Tally& tally) {
+    for (int v = range.begin; v < range.end; ++v) {
+      const int r = range.row(v);
       const int i = list.row_particle[r];
+      const law::Side<Lanes> si = cv.side(i);
       Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
       const int touching_before = tally.contacts;
-      for (int k = offsets[r]; k < offsets[r + 1]; ++k) {
-        const int j = partner[k];
-        Vec3 f, t_i, t_j;
-        double ratio;
-        if (!pair(cv, i, j, image[k], shear[k], advance, f, t_i, t_j, ratio)) continue;
-        fi += f;
-        ti += t_i;
-        buf_f[j] -= f;
-        buf_t[j] += t_j;
-        tally.note(ratio, i, j);
+      for (int k = list.offsets[r]; k < list.offsets[r + 1]; ++k) {
+        const int j = list.partner[k];
+        const law::V3<double> shift = kPeriodic ? lanes(cv.image_shift[list.image[k]]) : law::V3<double>{0, 0, 0};
+        const law::Side<Lanes> sj = cv.side(j);
+        const law::PairGeometry<Lanes> g = law::pair_geometry<Lanes, kPeriodic>(si, sj, shift);
+        if (!g.touching) {
+          history[k].setZero();  // the history is dropped when the spheres separate
+          continue;
+        }
+        const law::PairResult<Lanes> res = law::evaluate_pair<Lanes, kCohesion, kRolling, kRestitution>(
+            si, sj, g, cv.coefficients(cv.material[i], cv.material[j]), lanes(history[k]), cv.dt, advance);
+        history[k] = {res.shear.x, res.shear.y, res.shear.z};
+        accumulate(s, i, j, res.f, res.t_i, res.t_j, res.overlap_ratio, fi, ti, tally);
       }
-      row_f[i] += fi;
-      row_t[i] += ti;
-      if (sc.body[i] >= 0) tally.body_contacts[sc.body[i]] += tally.contacts - touching_before;
+      close_row(sc, s, i, fi, ti, touching_before, tally);
     }
   }
 
-  // Plane walls against every free sphere (eqs. 1-6 with R* = R, m* = m).
-  static void walls(const Scene& sc, State& st, std::vector<Vec3>& wall_shear, bool advance,
-                    int threads, std::vector<Tally>& tallies) {
+  // Walks the rows of a range in order, each with its particle and where its pairs end.
+  struct RowCursor {
+    const PairList& list;
+    RowRange range;
+    int v, i = -1, end = 0;
+    RowCursor(const PairList& l, RowRange r) : list(l), range(r), v(r.begin) { open(); }
+    void open() {
+      if (v >= range.end) return;
+      const int r = range.row(v);
+      i = list.row_particle[r];
+      end = list.offsets[r + 1];
+    }
+    void next() {
+      ++v;
+      open();
+    }
+  };
+
+  // The vectorised evaluator (contact_batch.hpp) on the consecutive pairs of a range (rows
+  // left out have none): it tests them, evaluates the touching ones a chunk at a time, and
+  // the forces are summed here in list order, so the bits are the scalar reference's.
+  static void rows_vector(const Scene& sc, const ContactView& cv, const PairListView& view, const PairList& list,
+                          Vec3* history, bool advance, const Sinks& s, RowRange range, PairChunk& chunk,
+                          Tally& tally) {
+    if (range.begin >= range.end) return;
+    const ContactArrays arrays = cv.arrays();
+    RowCursor sum(list, range);
+    Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
+    int touching_before = tally.contacts;
+    const auto close_row_and_next = [&] {
+      close_row(sc, s, sum.i, fi, ti, touching_before, tally);
+      fi.setZero();
+      ti.setZero();
+      touching_before = tally.contacts;
+      sum.next();
+    };
+    const int end = list.offsets[range.row(range.end - 1) + 1];
+    for (int k = list.offsets[range.row(range.begin)]; k < end;) {
+      k = evaluate_touching_pairs(kBits, arrays, view, k, end, chunk, advance);
+      for (int c = 0; c < chunk.count; ++c) {
+        const int pair = static_cast<int>(chunk.pair[c]);
+        while (pair >= sum.end) close_row_and_next();
+        history[pair] = {chunk.shear[0][c], chunk.shear[1][c], chunk.shear[2][c]};
+        accumulate(s, sum.i, list.partner[pair], {chunk.f[0][c], chunk.f[1][c], chunk.f[2][c]},
+                   {chunk.t_i[0][c], chunk.t_i[1][c], chunk.t_i[2][c]},
+                   {chunk.t_j[0][c], chunk.t_j[1][c], chunk.t_j[2][c]}, chunk.overlap_ratio[c], fi, ti, tally);
+      }
+    }
+    while (sum.v < range.end) close_row_and_next();
+  }
+
+  // Plane walls against every free sphere (the evaluator's wall contact: R* = R, m* = m).
+  static void walls(const Scene& sc, State& st, bool advance, int threads, std::vector<Tally>& tallies) {
     const int n = sc.sphere_count;
     for (size_t w = 0; w < sc.walls.size(); ++w) {
       const Scene::Wall& wall = sc.walls[w];
       WallState& ws = st.walls[w];
+      const law::V3<double> point = lanes(ws.point), normal = lanes(wall.normal), velocity = lanes(ws.velocity);
       std::vector<double> push(threads, 0.0);
 #pragma omp parallel num_threads(threads)
       {
         const int t = omp_get_thread_num();
         double pushed = 0.0;
         Tally local;  // thread-local: no false sharing in the loop
+        const ContactView cv(sc, st, PeriodicWrap{});
+        Vec3* history = st.history.walls.data() + w * n;
 #pragma omp for schedule(static)
         for (int i = 0; i < n; ++i) {
           if (held(st.motion[i])) continue;
-          Vec3& shear = wall_shear[w * n + i];
-          const double h = (st.position[i] - ws.point).dot(wall.normal);
-          const double radius = sc.radius[i];
-          const double d = radius - h;
-          if (d <= 0.0) {
-            shear.setZero();
+          const law::Side<Lanes> si = cv.side(i);
+          const law::WallGeometry<Lanes> g = law::wall_geometry<Lanes>(si, point, normal);
+          if (!g.touching) {
+            history[i].setZero();
             continue;
           }
-          const Vec3& nrm = wall.normal;
-          const double p = std::sqrt(radius * d);
-          const PairCoefficients& c = sc.pairs[sc.material[i] * sc.material_count + wall.material];
-          const double m_eff = 1.0 / st.contact_inv_mass[i];
-          const double kn_p = c.kn * p, kt_p = c.kt * p;
-          const auto [gamma_n, gamma_t] = dashpots(c, m_eff, p, kn_p, kt_p);
-          const Vec3 v_rel = st.velocity[i] - ws.velocity;
-          const double v_n = v_rel.dot(nrm);
-          const double f_elastic = kn_p * d;
-          double f_n = law::hertz_normal(kn_p, gamma_n, d, v_n);
-          const double lever = radius - 0.5 * d;
-          const Vec3 v_t = v_rel - v_n * nrm - (lever * st.spin[i]).cross(nrm);
-          const Vec3 f_t = law::tangential_history(shear, v_t, nrm, kt_p, gamma_t, c.mu_c, f_n,
-                                                   sc.numerics.dt, advance);
-          if constexpr (kCohesion) f_n -= c.kc * law::sjkr_wall_contact_area(radius, h);
-          st.force[i] += f_n * nrm + f_t;
-          st.torque[i] -= lever * nrm.cross(f_t);
-          if constexpr (kRolling)
-            st.torque[i] += law::cdt_rolling_torque(st.spin[i], nrm, c.mu_r, f_elastic, radius);
-          pushed += f_n;
-          local.note(d / radius, i, -1 - static_cast<int>(w));
+          const law::WallResult<Lanes> res = law::evaluate_wall<Lanes, kCohesion, kRolling, kRestitution>(
+              si, g, normal, velocity, cv.coefficients(sc.material[i], wall.material), lanes(history[i]), cv.dt,
+              advance);
+          history[i] = {res.shear.x, res.shear.y, res.shear.z};
+          add_to(st.force[i], res.f);
+          add_to(st.torque[i], res.t_lever);
+          if constexpr (kRolling) add_to(st.torque[i], res.t_roll);
+          pushed += res.f_n;
+          local.note(res.overlap_ratio, i, -1 - static_cast<int>(w));
         }
         push[t] = pushed;
         tallies[t].merge(local);
@@ -228,12 +271,14 @@ struct Kernel {
   static ContactSummary run(const Scene& sc, State& st, const NeighborSearch& nb, ForceWorkspace& work,
                             bool advance, int threads) {
     const int n = sc.sphere_count;
+    const bool vector = sc.numerics.contact_kernel == ContactKernel::kVector;
     std::vector<Tally> tallies(threads);
     for (Tally& tl : tallies) tl.body_contacts.assign(sc.bodies.size(), 0);
     if (static_cast<int>(work.thread_force.size()) < threads - 1) {
       work.thread_force.resize(threads - 1);
       work.thread_torque.resize(threads - 1);
     }
+    while (vector && static_cast<int>(work.chunks.size()) < threads) work.chunks.push_back(std::make_unique<PairChunk>());
     const PairList& spheres = nb.sphere_pairs;
     const PairList& members = nb.member_pairs;
     const int* active = nb.active_spheres.data();
@@ -277,17 +322,33 @@ struct Kernel {
       int b, e;
       Tally local = tallies[t];  // a thread-local copy: no false sharing in the loop
       const ContactView cv(sc, st, nb.wrap);
+      auto rows = [&](const PairList& list, std::vector<Vec3>& history, int uniform_coefficient, const Sinks& sinks,
+                      RowRange range) {
+        if (vector) {
+          const PairListView view{list.partner.data(), list.pair_particle.data(), list.image_offset.data(),
+                                  history.data()->data(), uniform_coefficient};
+          rows_vector(sc, cv, view, list, history.data(), advance, sinks, range, *work.chunks[t], local);
+        } else {
+          rows_scalar(sc, cv, list, history.data(), advance, sinks, range, local);
+        }
+      };
+      // the first coefficient a whole list shares, when its sides have one material each
+      const auto uniform = [&](int row_material, int partner_material) {
+        const bool one = row_material >= 0 && partner_material >= 0;
+        return one ? kCoefficientFields * cv.coefficient_index(row_material, partner_material) : -1;
+      };
       block(spheres.rows(), b, e);
       // the same split of rows as over all of them, visiting only the rows with partners
       // (a bed mostly held has mostly empty rows)
       const std::vector<int>& busy = nb.busy_sphere_rows;
       const int busy_b = static_cast<int>(std::lower_bound(busy.begin(), busy.end(), b) - busy.begin());
       const int busy_e = static_cast<int>(std::lower_bound(busy.begin(), busy.end(), e) - busy.begin());
-      rows(sc, cv, spheres, st.history.sphere_pairs, advance, buf_f, buf_t, buf_f, buf_t, busy.data(), busy_b, busy_e,
-           local);
+      const int soil = sc.uniform_sphere_material;
+      rows(spheres, st.history.sphere_pairs, uniform(soil, soil), {buf_f, buf_t, buf_f, buf_t},
+           {busy.data(), busy_b, busy_e});
       block(members.rows(), b, e);
-      rows(sc, cv, members, st.history.member_pairs, advance, buf_f, buf_t, st.force.data(), st.torque.data(), nullptr,
-           b, e, local);
+      rows(members, st.history.member_pairs, uniform(sc.uniform_member_material, soil),
+           {buf_f, buf_t, st.force.data(), st.torque.data()}, {nullptr, b, e});
       tallies[t] = std::move(local);
 #pragma omp barrier
       // fold the other threads' buffers into the state, in thread order (partners of
@@ -305,7 +366,7 @@ struct Kernel {
         }
       }
     }
-    if (!sc.walls.empty()) walls(sc, st, st.history.walls, advance, threads, tallies);
+    if (!sc.walls.empty()) walls(sc, st, advance, threads, tallies);
     ContactSummary summary;
     summary.body_contacts.assign(sc.bodies.size(), 0);
     for (const Tally& tl : tallies) {

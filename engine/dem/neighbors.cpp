@@ -157,6 +157,14 @@ PairList unflatten(const CheckpointPairs& pairs, size_t history_size, int first,
 
 }  // namespace
 
+void PairList::index_pairs() {
+  pair_particle.resize(partner.size());
+  for (int r = 0; r < rows(); ++r)
+    std::fill(pair_particle.begin() + offsets[r], pair_particle.begin() + offsets[r + 1], row_particle[r]);
+  image_offset.resize(image.size());
+  for (size_t k = 0; k < image.size(); ++k) image_offset[k] = 3 * image[k];
+}
+
 void NeighborSearch::init(const Scene& scene) {
   wrap.periodic = scene.effects.periodic;
   wrap.length = scene.domain.size();
@@ -315,6 +323,7 @@ void NeighborSearch::build(const Scene& scene, State& state, int threads) {
   insert_held_rows(held_rows, spheres);
   state.history.sphere_pairs = carry_history(sphere_pairs, state.history.sphere_pairs, spheres);
   assign_images(spheres, state, wrap);
+  spheres.index_pairs();
   sphere_pairs = std::move(spheres);
 
   // members: move all to their body's pose, keep those with a sphere within reach
@@ -340,6 +349,7 @@ void NeighborSearch::build(const Scene& scene, State& state, int threads) {
   drop_empty_rows(member_list);
   state.history.member_pairs = carry_history(member_pairs, state.history.member_pairs, member_list);
   assign_images(member_list, state, wrap);
+  member_list.index_pairs();
   member_pairs = std::move(member_list);
   collect_active_members(scene);
   collect_active_spheres(scene, state);
@@ -423,6 +433,8 @@ void NeighborSearch::restore(const Scene& scene, const Checkpoint& c) {
   PairList spheres = unflatten(c.sphere_pairs, history.sphere_pairs.size(), 0, n, true, n, "sphere-sphere");
   PairList members =
       unflatten(c.member_pairs, history.member_pairs.size(), n, scene.particle_count(), false, n, "member-sphere");
+  spheres.index_pairs();
+  members.index_pairs();
   sphere_pairs = std::move(spheres);
   member_pairs = std::move(members);
   collect_active_members(scene);

@@ -24,6 +24,11 @@ struct PairList {
   // periodic image of the partner, fixed at the build (positions wrap only then):
   // the kernel adds PeriodicWrap::image_shift[image[k]] instead of rounding per contact
   std::vector<std::uint8_t> image;
+  // [pair], derived from the above for the vectorised evaluator (contact_batch.hpp): the
+  // row particle of every pair, and 3 * image (the first component of its shift)
+  std::vector<int> pair_particle;
+  std::vector<int> image_offset;
+  void index_pairs();
 
   int rows() const { return static_cast<int>(row_particle.size()); }
   int pair_count() const { return static_cast<int>(partner.size()); }

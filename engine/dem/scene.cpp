@@ -370,6 +370,14 @@ CompiledScene compile(const SceneDesc& d) {
   sc.effects.periodic = d.periodic;
   sc.effects.gravity = d.gravity.squaredNorm() > 0;
   compile_pair_coefficients(d, derive_contact_effects(d, sc, st), sc);
+  const auto uniform = [&](int first, int end) {
+    if (first == end) return -1;
+    const bool same = std::all_of(sc.material.begin() + first, sc.material.begin() + end,
+                                  [&](int m) { return m == sc.material[first]; });
+    return same ? sc.material[first] : -1;
+  };
+  sc.uniform_sphere_material = uniform(0, sc.sphere_count);
+  sc.uniform_member_material = uniform(sc.sphere_count, sc.particle_count());
   check_time_step(d.numerics, min_rayleigh, rayleigh_owner);
 
   // default skin: half the largest free radius. dem_bench on a settled bed of 4-8 mm

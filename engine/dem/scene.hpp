@@ -54,6 +54,9 @@ struct Scene {
   std::vector<int> body;                 // owning body, -1 for a sphere
   std::vector<int> source_index;         // index in SceneDesc::spheres, or member index in its body
   int sphere_count = 0;
+  // the one material of every sphere (of every body member), or -1 when they differ: the
+  // contact kernel then reads one pair's coefficients for a whole list
+  int uniform_sphere_material = -1, uniform_member_material = -1;
 
   struct Body {
     std::string name;

@@ -112,6 +112,13 @@ struct Sleeping {
   bool settled_start = false;
 };
 
+// Which implementation of the one contact evaluator runs the sphere and member pairs
+// (dem/contact_law-inl.hpp). Both give the same bits; the scalar one is the reference.
+enum class ContactKernel {
+  kVector,  // several contacts per instruction, on the CPU's best SIMD target (contact_batch.cpp)
+  kScalar,  // one contact at a time
+};
+
 struct Numerics {
   double dt = 3e-5;                     // s
   double skin = 0.0;                    // Verlet skin, m; 0 = half the largest free radius
@@ -124,6 +131,7 @@ struct Numerics {
   // Wheel scenes set it, since a grain thrown over the bed's edge falls out for good.
   bool retire_escaped = false;
   Sleeping sleeping;
+  ContactKernel contact_kernel = ContactKernel::kVector;  // not physics: results are the same
 };
 
 struct SceneDesc {

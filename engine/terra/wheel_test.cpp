@@ -126,6 +126,7 @@ dem::SceneDesc wheel_scene(const SoilBed& bed, const WheelSpec& wheel, const Whe
   d.numerics.retire_escaped = true;  // a grain thrown off the bed falls out for good
   d.effects = p.effects;
   d.numerics.sleeping = p.sleeping;
+  d.numerics.contact_kernel = p.contact_kernel;
   return d;
 }
 

@@ -82,6 +82,7 @@ struct WheelTestParams {
   double max_rayleigh_fraction = 0.5;
   dem::EffectOverrides effects;
   dem::Sleeping sleeping;       // sleeping soil (off by default; dem/scene_desc.hpp)
+  dem::ContactKernel contact_kernel = dem::ContactKernel::kVector;  // not physics: same results
   WheelTestParams();
 };
 

@@ -154,7 +154,7 @@ TEST_CASE("sjkr cohesion pulls with kc times the lens-circle area", "[engine][co
   const double hertz = law.kn * std::sqrt(r_eff * overlap) * overlap;
   int free_index = world.state().motion[0] == dem::Motion::kFrozen ? 1 : 0;
   CHECK(world.state().force[free_index].z() == Approx(hertz - law.kc * area).epsilon(1e-12));
-  CHECK(dem::law::sjkr_contact_area(r, ri, rj) == Approx(area).epsilon(1e-12));
+  CHECK(dem::law::sjkr_contact_area<dem::law::ScalarLanes>(r, 1.0 / r, ri, rj) == Approx(area).epsilon(1e-12));
   // switched off, the same scene has no cohesion
   d.effects.allow_cohesion = false;
   dem::World without(d, 1);

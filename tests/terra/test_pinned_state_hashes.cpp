@@ -16,9 +16,11 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 
 #include "../engine/pour.hpp"
 #include "../engine/scene_fixtures.hpp"
+#include "dem/contact_batch.hpp"
 #include "dem/world.hpp"
 #include "wheel_fixtures.hpp"
 
@@ -32,7 +34,12 @@ std::string hex(std::uint64_t h) {
   return buf;
 }
 
-std::string stepped_hash(const dem::SceneDesc& d, int threads, int steps) {
+// Both implementations of the contact evaluator: the vectorised one (the default) and the
+// scalar reference must give the pinned bits.
+const dem::ContactKernel kKernels[] = {dem::ContactKernel::kVector, dem::ContactKernel::kScalar};
+
+std::string stepped_hash(dem::SceneDesc d, int threads, int steps, dem::ContactKernel kernel) {
+  d.numerics.contact_kernel = kernel;
   dem::World w(d, threads);
   const dem::StepStatus s = w.run(steps);
   INFO(s.message);
@@ -100,7 +107,8 @@ terra::WheelTestParams short_drive(double slip) {
   return p;
 }
 
-std::string wheel_hash(const terra::SoilBed& bed, const terra::WheelTestParams& p, int threads) {
+std::string wheel_hash(const terra::SoilBed& bed, terra::WheelTestParams p, int threads, dem::ContactKernel kernel) {
+  p.contact_kernel = kernel;
   const terra::WheelTestResult r = terra::run_wheel_test(bed, fixtures::coarse_mer(8.155), p, threads);
   INFO(r.status.message);
   REQUIRE(r.completed);
@@ -110,14 +118,15 @@ std::string wheel_hash(const terra::SoilBed& bed, const terra::WheelTestParams& 
 }  // namespace
 
 TEST_CASE("pinned state hashes of the engine's scenes", "[terra][pinned]") {
-  for (const int threads : {1, 2}) {
-    INFO("threads = " << threads);
+  INFO("vectorised evaluator on " << dem::simd_target_name());
+  for (const auto& [threads, kernel] : {std::pair{1, kKernels[0]}, {2, kKernels[0]}, {1, kKernels[1]}, {2, kKernels[1]}}) {
+    INFO("threads = " << threads << ", kernel " << (kernel == dem::ContactKernel::kVector ? "vector" : "scalar"));
     const bool one = threads == 1;
-    CHECK(stepped_hash(cohesive_pour(), threads, 3000) == (one ? "eb2202a042940a13" : "eb2202a042940a13"));
-    CHECK(stepped_hash(restitution_pour_on_frozen(), threads, 3000) == (one ? "62bf47ce228fdab9" : "62bf47ce228fdab9"));
-    CHECK(stepped_hash(clump_on_pour(), threads, 3000) == (one ? "eb25cb11a63b9380" : "685cf6f95baab0ff"));
-    CHECK(stepped_hash(servoed_lid(), threads, 2000) == (one ? "3f2f04bce822d277" : "cac0a92604abf573"));
-    CHECK(stepped_hash(thrown_out(), threads, 2000) == (one ? "49a7512bc52c5863" : "49a7512bc52c5863"));
+    CHECK(stepped_hash(cohesive_pour(), threads, 3000, kernel) == (one ? "eb2202a042940a13" : "eb2202a042940a13"));
+    CHECK(stepped_hash(restitution_pour_on_frozen(), threads, 3000, kernel) == (one ? "62bf47ce228fdab9" : "62bf47ce228fdab9"));
+    CHECK(stepped_hash(clump_on_pour(), threads, 3000, kernel) == (one ? "eb25cb11a63b9380" : "685cf6f95baab0ff"));
+    CHECK(stepped_hash(servoed_lid(), threads, 2000, kernel) == (one ? "3f2f04bce822d277" : "cac0a92604abf573"));
+    CHECK(stepped_hash(thrown_out(), threads, 2000, kernel) == (one ? "49a7512bc52c5863" : "49a7512bc52c5863"));
   }
 }
 
@@ -129,8 +138,11 @@ TEST_CASE("pinned state hashes of the wheel drive, with and without sleeping soi
   asleep.min_periods = 0;  // a short window inside one period
   asleep.sleeping.enabled = true;
   asleep.sleeping.settled_start = true;
-  CHECK(wheel_hash(flat, short_drive(0.3), 1) == "28a07d92e9980c6b");
-  CHECK(wheel_hash(flat, short_drive(0.05), 2) == "f6abd08a0445acd4");
-  CHECK(wheel_hash(rough, asleep, 1) == "ff295a61cb14946d");
-  CHECK(wheel_hash(rough, asleep, 2) == "9f846cba68e68813");
+  for (const dem::ContactKernel kernel : kKernels) {
+    INFO("kernel " << (kernel == dem::ContactKernel::kVector ? "vector" : "scalar"));
+    CHECK(wheel_hash(flat, short_drive(0.3), 1, kernel) == "28a07d92e9980c6b");
+    CHECK(wheel_hash(flat, short_drive(0.05), 2, kernel) == "f6abd08a0445acd4");
+    CHECK(wheel_hash(rough, asleep, 1, kernel) == "ff295a61cb14946d");
+    CHECK(wheel_hash(rough, asleep, 2, kernel) == "9f846cba68e68813");
+  }
 }
