@@ -15,6 +15,13 @@ with the same N, S, settle time and --threads 2. The last line is the ratio ours
   scripts/liggghts_bench.py --build build/release                  # N=5000, S=1000, 0.5 s
   scripts/liggghts_bench.py --build build/release --particles 37000 --steps 2000 \\
       --settle-time 1.0                                             # the paper-size case
+  scripts/liggghts_bench.py --build build/release --particles 37000 --steps 1000 \\
+      --settle-time 2.5 --settled --pairs 4 --workdir /tmp/lb37k    # a settled bed
+
+With --settled each engine settles the bed once, untimed (LIGGGHTS writes a restart file,
+dem_bench its --bed-cache), and every timed run starts from it with velocities zeroed
+(dem_bench's cache keeps positions only, so its spins are zero too), so the timed steps
+see no rebuilds but the few of a bed settling back; the pairs alternate, LIGGGHTS first.
 
 The default case takes about half a minute on two quiet cores. The 37,000-particle case
 takes about 15-20 minutes there (mostly the untimed 1 s settle, ~8 min in each engine),
@@ -37,6 +44,48 @@ import liggghts_crosscheck as xc  # noqa: E402
 DT = 3e-5  # dem_bench's default time step
 
 
+def liggghts_rate(args, workdir, inp, steps):
+    """Runs a LIGGGHTS input; returns the rate of its last run (atoms * steps / loop time)."""
+    cmd = ["nice", args.mpirun, "--allow-run-as-root", "-np", str(args.procs), args.liggghts,
+           "-in", os.path.basename(inp), "-echo", "none", "-log", "log.liggghts"]
+    with open(os.path.join(workdir, "screen.txt"), "w") as f:
+        rc = subprocess.run(cmd, cwd=workdir, stdout=f, stderr=subprocess.STDOUT).returncode
+    log = open(os.path.join(workdir, "log.liggghts")).read()
+    if rc != 0 or "ERROR" in log or "Lost atoms" in log:
+        sys.exit(f"liggghts_bench: LIGGGHTS failed (rc {rc}), see {workdir}/log.liggghts")
+    loops = re.findall(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms",
+                       log)
+    if not loops or int(loops[-1][2]) != steps:
+        sys.exit(f"liggghts_bench: no 'Loop time' line for the timed run in {workdir}/log.liggghts")
+    loop_time, atoms = float(loops[-1][0]), int(loops[-1][3])
+    return atoms * steps / loop_time, loop_time, atoms
+
+
+def our_rate(args, extra):
+    """Runs dem_bench; returns its particle-steps/s and its output."""
+    dem_bench = os.path.abspath(os.path.join(args.build, "engine", "bench", "dem_bench"))
+    cmd = ["nice", dem_bench, "--particles", str(args.particles), "--steps", str(args.steps),
+           "--threads", str(args.procs), "--settle-time", repr(args.settle_time)] + extra
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit(f"liggghts_bench: dem_bench failed:\n{r.stdout}{r.stderr}")
+    m = re.search(r"particle-steps/s: ([0-9.eE+-]+)", r.stdout)
+    if not m:
+        sys.exit("liggghts_bench: no 'particle-steps/s' in dem_bench's output")
+    return float(m.group(1)), r.stdout
+
+
+def settled_inputs(inp_lines, settle_steps, steps):
+    """From a read_data input: one that settles and writes a restart file, and one that
+    reads it back with velocities zeroed (dem_bench's bed cache zeroes velocities and spins;
+    LIGGGHTS 3.8's `set` has no keyword for the spins) and times `steps` steps."""
+    body = [l for l in inp_lines if not l.startswith("run ") and not l.startswith("thermo")]
+    settle = body + ["thermo 10000", f"run {settle_steps}", "write_restart settled.restart"]
+    setup = [l if l != "read_data data.txt" else "read_restart settled.restart" for l in body]
+    timed = setup + ["velocity all set 0.0 0.0 0.0", f"thermo {steps}", f"run {steps}"]
+    return settle, timed
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--build", default="build/release", help="CMake build directory")
@@ -47,14 +96,18 @@ def main():
     ap.add_argument("--liggghts", default="liggghts")
     ap.add_argument("--mpirun", default="mpirun")
     ap.add_argument("--workdir", default="/tmp/liggghts_bench")
+    ap.add_argument("--settled", action="store_true",
+                    help="time both engines on a settled bed: each settles once (LIGGGHTS to a "
+                         "restart file, ours to dem_bench's --bed-cache, both in --workdir), then "
+                         "--pairs timed runs of each, alternating")
+    ap.add_argument("--pairs", type=int, default=1, help="alternating timed runs (with --settled)")
+    ap.add_argument("--dem-bench-arg", action="append", default=[],
+                    help="an extra argument for dem_bench (repeatable), e.g. --dem-bench-arg=--kernel=scalar")
     args = ap.parse_args()
 
-    bench = os.path.join(args.build, "engine", "bench")
-    crosscheck = os.path.abspath(os.path.join(bench, "dem_crosscheck"))
-    dem_bench = os.path.abspath(os.path.join(bench, "dem_bench"))
-    for exe in (crosscheck, dem_bench):
-        if not os.path.exists(exe):
-            sys.exit(f"liggghts_bench: {exe} missing; build the targets dem_bench dem_crosscheck")
+    crosscheck = os.path.abspath(os.path.join(args.build, "engine", "bench", "dem_crosscheck"))
+    if not os.path.exists(crosscheck):
+        sys.exit(f"liggghts_bench: {crosscheck} missing; build the targets dem_bench dem_crosscheck")
     os.makedirs(args.workdir, exist_ok=True)
     N, S = args.particles, args.steps
     settle_steps = int(args.settle_time / DT)  # as dem_bench: static_cast<long>(t / dt)
@@ -67,41 +120,38 @@ def main():
     desc = xc.parse_description(scene)
     inp = xc.write_liggghts_input(desc, args.workdir, runs=[settle_steps, S],  # our skin
                                   dump=False, processors="* * 1")
-    cmd = ["nice", args.mpirun, "--allow-run-as-root", "-np", str(args.procs), args.liggghts,
-           "-in", os.path.basename(inp), "-echo", "none", "-log", "log.liggghts"]
-    print(f"LIGGGHTS: {N} spheres, settle {settle_steps} steps (untimed), then {S} timed steps, "
-          f"{args.procs} MPI ranks", flush=True)
-    t0 = time.time()
-    with open(os.path.join(args.workdir, "screen.txt"), "w") as f:
-        rc = subprocess.run(cmd, cwd=args.workdir, stdout=f, stderr=subprocess.STDOUT).returncode
-    log = open(os.path.join(args.workdir, "log.liggghts")).read()
-    if rc != 0 or "ERROR" in log or "Lost atoms" in log:
-        sys.exit(f"liggghts_bench: LIGGGHTS failed (rc {rc}), see {args.workdir}/log.liggghts")
-    loops = re.findall(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms",
-                       log)
-    if len(loops) < 2 or int(loops[-1][2]) != S:
-        sys.exit("liggghts_bench: no 'Loop time' line for the timed run in log.liggghts")
-    loop_time, atoms = float(loops[-1][0]), int(loops[-1][3])
-    lig_rate = atoms * S / loop_time
-    print(f"LIGGGHTS: timed run {S} steps in {loop_time:.3f} s with {atoms} atoms "
-          f"(settle {float(loops[-2][0]):.1f} s; total wall {time.time() - t0:.0f} s)")
-
-    print(f"ours: dem_bench --particles {N} --steps {S} --threads {args.procs} "
-          f"--settle-time {args.settle_time}", flush=True)
-    r = subprocess.run(["nice", dem_bench, "--particles", str(N), "--steps", str(S), "--threads",
-                        str(args.procs), "--settle-time", repr(args.settle_time)],
-                       capture_output=True, text=True)
-    if r.returncode != 0:
-        sys.exit(f"liggghts_bench: dem_bench failed:\n{r.stdout}{r.stderr}")
-    for line in r.stdout.splitlines():
+    extra = list(args.dem_bench_arg)
+    if not args.settled:
+        print(f"LIGGGHTS: {N} spheres, settle {settle_steps} steps (untimed), then {S} timed steps, "
+              f"{args.procs} MPI ranks", flush=True)
+        lig, loop_time, atoms = liggghts_rate(args, args.workdir, inp, S)
+        print(f"LIGGGHTS: timed run {S} steps in {loop_time:.3f} s with {atoms} atoms")
+        pairs = [(lig, our_rate(args, extra))]
+    else:
+        settle, timed = settled_inputs(open(inp).read().splitlines(), settle_steps, S)
+        timed_inp = os.path.join(args.workdir, "in.timed")
+        open(timed_inp, "w").write("\n".join(timed) + "\n")
+        if not os.path.exists(os.path.join(args.workdir, "settled.restart")):
+            settle_inp = os.path.join(args.workdir, "in.settle")
+            open(settle_inp, "w").write("\n".join(settle) + "\n")
+            print(f"LIGGGHTS: settling {N} spheres for {settle_steps} steps (untimed)", flush=True)
+            liggghts_rate(args, args.workdir, settle_inp, settle_steps)
+        extra += ["--bed-cache", os.path.join(args.workdir, f"ours_{N}_{args.settle_time}.h5")]
+        our_rate(args, extra)  # settles and caches our bed the first time
+        pairs = []
+        for k in range(args.pairs):
+            lig, loop_time, atoms = liggghts_rate(args, args.workdir, timed_inp, S)
+            ours = our_rate(args, extra)
+            print(f"pair {k + 1}: LIGGGHTS {lig:.4g} ({atoms} atoms, {S} steps in {loop_time:.3f} s), "
+                  f"ours {ours[0]:.4g}, ratio {ours[0] / lig:.3g}", flush=True)
+            pairs.append((lig, ours))
+    for line in pairs[-1][1][1].splitlines():
         print("  " + line)
-    m = re.search(r"particle-steps/s: ([0-9.eE+-]+)", r.stdout)
-    if not m:
-        sys.exit("liggghts_bench: no 'particle-steps/s' in dem_bench's output")
-    our_rate = float(m.group(1))
-    print(f"LIGGGHTS particle-steps/s: {lig_rate:.4g}")
-    print(f"ours particle-steps/s: {our_rate:.4g}")
-    print(f"ratio ours/LIGGGHTS: {our_rate / lig_rate:.3g}")
+    ratios = sorted(o[0] / l for l, o in pairs)
+    print(f"LIGGGHTS particle-steps/s: {pairs[-1][0]:.4g}")
+    print(f"ours particle-steps/s: {pairs[-1][1][0]:.4g}")
+    print(f"ratio ours/LIGGGHTS: {ratios[0]:.3g}" if len(ratios) == 1 else
+          f"ratio ours/LIGGGHTS: {ratios[0]:.3g} to {ratios[-1]:.3g} over {len(ratios)} pairs")
     return 0
 
 

@@ -8,52 +8,33 @@
 
 namespace dem {
 
-// What the evaluator gathers per particle, as flat arrays (a Vec3 array is x, y, z per
-// particle), and the material pairs' coefficients.
-struct ContactArrays {
-  const double* position = nullptr;  // [particle * 3 + axis]
-  const double* velocity = nullptr;
-  const double* spin = nullptr;
-  const double* radius = nullptr;        // [particle]
-  const double* inv_mass = nullptr;      // State::contact_inv_mass
-  const double* guard_radius = nullptr;
-  const int* material = nullptr;
-  int material_count = 0;
-  const double* coefficients = nullptr;  // PairCoefficients as kCoefficientFields doubles each
-  const double* image_shift = nullptr;   // PeriodicWrap::image_shift, [code * 3 + axis]
-  double dt = 0.0;
-};
-inline constexpr int kCoefficientFields = 7;  // kn, kt, damp_n, damp_t, mu_c, mu_r, kc
-
-// One neighbour list as the evaluator reads it (PairList), with its pairs' histories.
-struct PairListView {
-  const int* partner = nullptr;        // [pair]
-  const int* pair_particle = nullptr;  // [pair]: the row particle
-  const int* image_offset = nullptr;   // [pair]: 3 * periodic image code
-  double* history = nullptr;           // [pair * 3 + axis]: State::history of this list
-  int uniform_coefficient = -1;        // the first coefficient every pair shares, or -1
-};
-
-// The touching pairs of a run of a list's pairs, in list order: their index in the list
-// and what the evaluator returns for them (law::PairResult), structure of arrays; between
-// the two stages, what the touching test found (law::PairGeometry, radii, guards, history).
+// Touching contacts of one list, in list order, prepared by the caller (forces.cpp: it
+// tests every listed pair and copies what the touching ones need, law::PairGeometry and
+// both sides), evaluated here, structure of arrays. The evaluator only loads and stores
+// whole vectors: gather instructions are slow on many x86 machines (Intel's microcode
+// against Gather Data Sampling makes them several times slower than scalar loads).
 struct PairChunk {
-  static constexpr int kCapacity = 256;  // a multiple of every target's lanes
+  static constexpr int kCapacity = 64;  // a multiple of every target's lanes; fits L1 with room
   int count = 0;
-  alignas(64) std::int64_t pair[kCapacity], i[kCapacity], j[kCapacity], coefficient[kCapacity];
+  // inputs: the geometry, each side's radius, guard radius, velocity and spin, the
+  // history, and (when the list has more than one material pair) the coefficients
   alignas(64) double dx[3][kCapacity], rsum[kCapacity], inv_mass_sum[kCapacity];
   alignas(64) double radius_i[kCapacity], radius_j[kCapacity], guard_i[kCapacity], guard_j[kCapacity];
+  alignas(64) double v_i[3][kCapacity], v_j[3][kCapacity], w_i[3][kCapacity], w_j[3][kCapacity];
   alignas(64) double shear_in[3][kCapacity];
+  alignas(64) double coefficients[7][kCapacity];  // kn, kt, damp_n, damp_t, mu_c, mu_r, kc
+  // outputs (law::PairResult)
   alignas(64) double overlap_ratio[kCapacity];
   alignas(64) double f[3][kCapacity], t_i[3][kCapacity], t_j[3][kCapacity], shear[3][kCapacity];
+  // the caller's bookkeeping: each entry's pair in the list
+  int pair[kCapacity];
 };
 
-// Tests the pairs [first, end) of a list in order, several per instruction, drops the
-// history of those apart, and evaluates the touching ones, until the chunk would overflow
-// or the run ends; returns the pair it stopped before. effect_bits as forces.cpp forms
-// them: 1 cohesion, 2 rolling, 4 restitution damping, 8 periodic.
-int evaluate_touching_pairs(unsigned effect_bits, const ContactArrays& arrays, const PairListView& list, int first,
-                            int end, PairChunk& chunk, bool advance);
+// Evaluates chunk.count entries (rounded up to whole vectors: entries past count must hold
+// finite numbers, their results are ignored). `uniform` points to the coefficients every
+// entry shares (a PairCoefficients), or is null when they are in chunk.coefficients.
+// effect_bits as forces.cpp forms them: 1 cohesion, 2 rolling, 4 restitution damping.
+void evaluate_pair_chunk(unsigned effect_bits, const double* uniform, double dt, PairChunk& chunk, bool advance);
 
 // The SIMD target the dispatch picks on this CPU (Highway's name, e.g. "AVX3" for AVX-512).
 const char* simd_target_name();

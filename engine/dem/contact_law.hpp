@@ -24,7 +24,7 @@ struct ScalarLanes {
   DEM_KERNEL static V neg(V a) { return -a; }
   DEM_KERNEL static V select(M m, V a, V b) { return m ? a : b; }
   DEM_KERNEL static M not_(M m) { return !m; }
-  DEM_KERNEL static M or_(M a, M b) { return a || b; }
+  DEM_KERNEL static M or_(M a, M b) { return a | b; }  // both evaluated: no branch
   DEM_KERNEL static bool any(M m) { return m; }
 };
 

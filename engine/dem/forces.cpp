@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
 #include <memory>
 #include <utility>
 
@@ -23,6 +26,12 @@ struct Tally {
   std::vector<int> body_contacts;
   double worst_ratio = 0.0;
   int worst_i = -1, worst_j = -1;
+  // the lowest and highest sphere this thread added a force to: its buffer is zero outside
+  int touched_lo = std::numeric_limits<int>::max(), touched_hi = -1;
+  void touched(int i) {
+    touched_lo = std::min(touched_lo, i);
+    touched_hi = std::max(touched_hi, i);
+  }
   void merge(const Tally& other) {
     contacts += other.contacts;
     if (other.worst_ratio > worst_ratio) {
@@ -90,25 +99,13 @@ struct ContactView {
     const PairCoefficients& c = pairs[coefficient_index(mi, mj)];
     return {c.kn, c.kt, c.damp_n, c.damp_t, c.mu_c, c.mu_r, c.kc};
   }
-  // the same arrays as the vectorised evaluator reads them
-  ContactArrays arrays() const {
-    ContactArrays a;
-    a.position = position->data();
-    a.velocity = velocity->data();
-    a.spin = spin->data();
-    a.radius = radius;
-    a.inv_mass = inv_mass;
-    a.guard_radius = guard_radius;
-    a.material = material;
-    a.material_count = material_count;
-    a.coefficients = &pairs->kn;
-    a.image_shift = image_shift->data();
-    a.dt = dt;
-    return a;
-  }
 };
+constexpr int kCoefficientFields = 7;  // PairChunk::coefficients
 static_assert(sizeof(PairCoefficients) == kCoefficientFields * sizeof(double));
 static_assert(sizeof(Vec3) == 3 * sizeof(double));
+// chunks are evaluated in whole vectors of the widest target (AVX-512: 8 doubles)
+constexpr int kPadLanes = 8;
+static_assert(PairChunk::kCapacity % kPadLanes == 0);
 // Where the pairs of one block of rows put their forces: the row particle's straight into
 // row_f / row_t (one row, one thread), the partner's into the thread's own buffer.
 struct Sinks {
@@ -125,6 +122,51 @@ struct RowRange {
   int row(int v) const { return visit ? visit[v] : v; }
 };
 
+// v as it is when `keep`, else +0 in every component, without a branch (whether a listed
+// pair touches is a coin toss for the branch predictor).
+DEM_KERNEL void keep_if(Vec3& v, bool keep) {
+  const std::uint64_t mask = 0 - static_cast<std::uint64_t>(keep);
+  for (int a = 0; a < 3; ++a) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &v[a], sizeof bits);
+    bits &= mask;
+    std::memcpy(&v[a], &bits, sizeof bits);
+  }
+}
+
+// Entry `to` of a chunk becomes a copy of entry `from` (padding to whole vectors).
+void copy_entry(PairChunk& c, int from, int to) {
+  c.pair[to] = c.pair[from];
+  c.rsum[to] = c.rsum[from];
+  c.inv_mass_sum[to] = c.inv_mass_sum[from];
+  c.radius_i[to] = c.radius_i[from];
+  c.radius_j[to] = c.radius_j[from];
+  c.guard_i[to] = c.guard_i[from];
+  c.guard_j[to] = c.guard_j[from];
+  for (int a = 0; a < 3; ++a)
+    for (double(*field)[PairChunk::kCapacity] : {c.dx, c.v_i, c.v_j, c.w_i, c.w_j, c.shear_in})
+      field[a][to] = field[a][from];
+  for (int f = 0; f < 7; ++f) c.coefficients[f][to] = c.coefficients[f][from];
+}
+
+// What a touching entry of a chunk needs besides its geometry: both sides' velocity, spin
+// and guard radius, the history, the coefficients (unless the list shares one set).
+DEM_KERNEL void copy_sides(const ContactView& cv, int i, int j, const Vec3& history, const double* uniform,
+                           PairChunk& c, int e) {
+  for (int a = 0; a < 3; ++a) {
+    c.v_i[a][e] = cv.velocity[i][a];
+    c.v_j[a][e] = cv.velocity[j][a];
+    c.w_i[a][e] = cv.spin[i][a];
+    c.w_j[a][e] = cv.spin[j][a];
+    c.shear_in[a][e] = history[a];
+  }
+  c.guard_i[e] = cv.guard_radius[i];
+  c.guard_j[e] = cv.guard_radius[j];
+  if (uniform) return;
+  const double* k = &cv.pairs[cv.coefficient_index(cv.material[i], cv.material[j])].kn;
+  for (int f = 0; f < kCoefficientFields; ++f) c.coefficients[f][e] = k[f];
+}
+
 template <bool kCohesion, bool kRolling, bool kRestitution, bool kPeriodic>
 struct Kernel {
   static constexpr unsigned kBits = (kCohesion ? 1u : 0u) | (kRolling ? 2u : 0u) | (kRestitution ? 4u : 0u) |
@@ -138,6 +180,7 @@ struct Kernel {
     add_to(ti, t_i);
     subtract_from(s.buf_f[j], f);
     add_to(s.buf_t[j], t_j);
+    tally.touched(j);
     tally.note(ratio, i, j);
   }
 
@@ -145,6 +188,7 @@ struct Kernel {
                                    int touching_before, Tally& tally) {
     s.row_f[i] += fi;
     s.row_t[i] += ti;
+    if (s.row_f == s.buf_f) tally.touched(i);
     if (sc.body[i] >= 0) tally.body_contacts[sc.body[i]] += tally.contacts - touching_before;
   }
 
@@ -193,14 +237,64 @@ struct Kernel {
     }
   };
 
-  // The vectorised evaluator (contact_batch.hpp) on the consecutive pairs of a range (rows
-  // left out have none): it tests them, evaluates the touching ones a chunk at a time, and
-  // the forces are summed here in list order, so the bits are the scalar reference's.
-  static void rows_vector(const Scene& sc, const ContactView& cv, const PairListView& view, const PairList& list,
-                          Vec3* history, bool advance, const Sinks& s, RowRange range, PairChunk& chunk,
-                          Tally& tally) {
+  // The vectorised evaluator (contact_batch.hpp), in three steps over the consecutive
+  // pairs of a range (rows left out have none). 1: every listed pair is tested as the
+  // scalar reference tests it (law::pair_geometry), without a branch (whether a listed
+  // pair touches is a coin toss for the branch predictor): its index goes to the next
+  // free place of `touching`, which only a touching pair keeps, and the history of a pair
+  // apart is dropped. 2: the touching ones, a chunk at a time, get their geometry and
+  // sides copied in and are evaluated. 3: their forces are summed in list order, so the
+  // bits are the scalar reference's.
+  static int find_touching(const ContactView& cv, const PairList& list, Vec3* __restrict history, RowRange range,
+                           int* __restrict touching) {
+    const int* __restrict partner = list.partner.data();
+    const std::uint8_t* __restrict image = list.image.data();
+    int count = 0;
+    for (int v = range.begin; v < range.end; ++v) {
+      const int r = range.row(v);
+      const law::Side<Lanes> si = cv.contact_side(list.row_particle[r]);
+      for (int k = list.offsets[r], end = list.offsets[r + 1]; k < end; ++k) {
+        const law::V3<double> shift = kPeriodic ? lanes(cv.image_shift[image[k]]) : law::V3<double>{0, 0, 0};
+        const bool touches = law::pair_geometry<Lanes, kPeriodic>(si, cv.contact_side(partner[k]), shift).touching;
+        touching[count] = k;
+        count += static_cast<int>(touches);
+        keep_if(history[k], touches);  // the history is dropped when the spheres separate
+      }
+    }
+    return count;
+  }
+
+  // Step 2 for entries [first, first + c.count) of `touching`: geometry, sides, history.
+  static void fill_chunk(const ContactView& cv, const PairList& list, const Vec3* __restrict history,
+                         const int* __restrict touching, const double* uniform, PairChunk& c) {
+    const int* __restrict partner = list.partner.data();
+    const int* __restrict row_particle = list.pair_particle.data();
+    const std::uint8_t* __restrict image = list.image.data();
+    for (int e = 0; e < c.count; ++e) {
+      const int k = touching[e];
+      const int i = row_particle[k], j = partner[k];
+      const law::V3<double> shift = kPeriodic ? lanes(cv.image_shift[image[k]]) : law::V3<double>{0, 0, 0};
+      const law::Side<Lanes> si = cv.contact_side(i), sj = cv.contact_side(j);
+      const law::PairGeometry<Lanes> g = law::pair_geometry<Lanes, kPeriodic>(si, sj, shift);
+      c.pair[e] = k;
+      c.dx[0][e] = g.dx.x;
+      c.dx[1][e] = g.dx.y;
+      c.dx[2][e] = g.dx.z;
+      c.rsum[e] = g.rsum;
+      c.inv_mass_sum[e] = g.inv_mass_sum;
+      c.radius_i[e] = si.radius;
+      c.radius_j[e] = sj.radius;
+      copy_sides(cv, i, j, history[k], uniform, c, e);
+    }
+    for (int e = c.count; e % kPadLanes != 0; ++e) copy_entry(c, 0, e);  // whole vectors
+  }
+
+  static void rows_vector(const Scene& sc, const ContactView& cv, const PairList& list, Vec3* history,
+                          const double* uniform, bool advance, const Sinks& s, RowRange range, PairChunk& c,
+                          std::vector<int>& touching, Tally& tally) {
     if (range.begin >= range.end) return;
-    const ContactArrays arrays = cv.arrays();
+    touching.resize(static_cast<size_t>(list.offsets[range.row(range.end - 1) + 1] - list.offsets[range.row(range.begin)]));
+    const int count = find_touching(cv, list, history, range, touching.data());
     RowCursor sum(list, range);
     Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
     int touching_before = tally.contacts;
@@ -211,16 +305,17 @@ struct Kernel {
       touching_before = tally.contacts;
       sum.next();
     };
-    const int end = list.offsets[range.row(range.end - 1) + 1];
-    for (int k = list.offsets[range.row(range.begin)]; k < end;) {
-      k = evaluate_touching_pairs(kBits, arrays, view, k, end, chunk, advance);
-      for (int c = 0; c < chunk.count; ++c) {
-        const int pair = static_cast<int>(chunk.pair[c]);
+    for (int first = 0; first < count; first += PairChunk::kCapacity) {
+      c.count = std::min(PairChunk::kCapacity, count - first);
+      fill_chunk(cv, list, history, touching.data() + first, uniform, c);
+      evaluate_pair_chunk(kBits & 7u, uniform, cv.dt, c, advance);
+      for (int e = 0; e < c.count; ++e) {
+        const int pair = c.pair[e];
         while (pair >= sum.end) close_row_and_next();
-        history[pair] = {chunk.shear[0][c], chunk.shear[1][c], chunk.shear[2][c]};
-        accumulate(s, sum.i, list.partner[pair], {chunk.f[0][c], chunk.f[1][c], chunk.f[2][c]},
-                   {chunk.t_i[0][c], chunk.t_i[1][c], chunk.t_i[2][c]},
-                   {chunk.t_j[0][c], chunk.t_j[1][c], chunk.t_j[2][c]}, chunk.overlap_ratio[c], fi, ti, tally);
+        history[pair] = {c.shear[0][e], c.shear[1][e], c.shear[2][e]};
+        accumulate(s, sum.i, list.partner[pair], {c.f[0][e], c.f[1][e], c.f[2][e]},
+                   {c.t_i[0][e], c.t_i[1][e], c.t_i[2][e]}, {c.t_j[0][e], c.t_j[1][e], c.t_j[2][e]},
+                   c.overlap_ratio[e], fi, ti, tally);
       }
     }
     while (sum.v < range.end) close_row_and_next();
@@ -244,14 +339,13 @@ struct Kernel {
 #pragma omp for schedule(static)
         for (int i = 0; i < n; ++i) {
           if (held(st.motion[i])) continue;
-          const law::Side<Lanes> si = cv.side(i);
-          const law::WallGeometry<Lanes> g = law::wall_geometry<Lanes>(si, point, normal);
+          const law::WallGeometry<Lanes> g = law::wall_geometry<Lanes>(cv.contact_side(i), point, normal);
           if (!g.touching) {
             history[i].setZero();
             continue;
           }
           const law::WallResult<Lanes> res = law::evaluate_wall<Lanes, kCohesion, kRolling, kRestitution>(
-              si, g, normal, velocity, cv.coefficients(sc.material[i], wall.material), lanes(history[i]), cv.dt,
+              cv.side(i), g, normal, velocity, cv.coefficients(sc.material[i], wall.material), lanes(history[i]), cv.dt,
               advance);
           history[i] = {res.shear.x, res.shear.y, res.shear.z};
           add_to(st.force[i], res.f);
@@ -279,6 +373,7 @@ struct Kernel {
       work.thread_torque.resize(threads - 1);
     }
     while (vector && static_cast<int>(work.chunks.size()) < threads) work.chunks.push_back(std::make_unique<PairChunk>());
+    if (vector && static_cast<int>(work.touching.size()) < threads) work.touching.resize(threads);
     const PairList& spheres = nb.sphere_pairs;
     const PairList& members = nb.member_pairs;
     const int* active = nb.active_spheres.data();
@@ -322,20 +417,19 @@ struct Kernel {
       int b, e;
       Tally local = tallies[t];  // a thread-local copy: no false sharing in the loop
       const ContactView cv(sc, st, nb.wrap);
-      auto rows = [&](const PairList& list, std::vector<Vec3>& history, int uniform_coefficient, const Sinks& sinks,
+      auto rows = [&](const PairList& list, std::vector<Vec3>& history, const double* uniform, const Sinks& sinks,
                       RowRange range) {
         if (vector) {
-          const PairListView view{list.partner.data(), list.pair_particle.data(), list.image_offset.data(),
-                                  history.data()->data(), uniform_coefficient};
-          rows_vector(sc, cv, view, list, history.data(), advance, sinks, range, *work.chunks[t], local);
+          rows_vector(sc, cv, list, history.data(), uniform, advance, sinks, range, *work.chunks[t],
+                      work.touching[t], local);
         } else {
           rows_scalar(sc, cv, list, history.data(), advance, sinks, range, local);
         }
       };
-      // the first coefficient a whole list shares, when its sides have one material each
-      const auto uniform = [&](int row_material, int partner_material) {
+      // the coefficients a whole list shares, when its sides have one material each
+      const auto uniform = [&](int row_material, int partner_material) -> const double* {
         const bool one = row_material >= 0 && partner_material >= 0;
-        return one ? kCoefficientFields * cv.coefficient_index(row_material, partner_material) : -1;
+        return one ? &cv.pairs[cv.coefficient_index(row_material, partner_material)].kn : nullptr;
       };
       block(spheres.rows(), b, e);
       // the same split of rows as over all of them, visiting only the rows with partners
@@ -352,10 +446,19 @@ struct Kernel {
       tallies[t] = std::move(local);
 #pragma omp barrier
       // fold the other threads' buffers into the state, in thread order (partners of
-      // listed pairs are all active spheres)
+      // listed pairs are all active spheres), where they can hold anything: a buffer entry
+      // no pair touched is +0, and adding +0 changes no force (none is -0: every sum
+      // starts from m g or zero, and a sum that cancels rounds to +0)
       if (nt > 1) {
+        int lo = std::numeric_limits<int>::max(), hi = -1;
+        for (int k = 1; k < nt; ++k) {
+          lo = std::min(lo, tallies[k].touched_lo);
+          hi = std::max(hi, tallies[k].touched_hi);
+        }
+        const int a_begin = static_cast<int>(std::lower_bound(active, active + active_count, lo) - active);
+        const int a_end = static_cast<int>(std::upper_bound(active, active + active_count, hi) - active);
 #pragma omp for schedule(static)
-        for (int a = 0; a < active_count; ++a) {
+        for (int a = a_begin; a < a_end; ++a) {
           const int i = active[a];
           for (int k = 0; k < nt - 1; ++k) {
             st.force[i] += work.thread_force[k][i];

@@ -17,6 +17,7 @@ namespace dem {
 struct ForceWorkspace {
   std::vector<std::vector<Vec3>> thread_force, thread_torque;  // threads 1..T-1
   std::vector<std::unique_ptr<PairChunk>> chunks;              // per thread, vectorised evaluator
+  std::vector<std::vector<int>> touching;                      // per thread: its touching pairs
 };
 
 // Clears forces, adds gravity, evaluates every contact. advance_history is false
