@@ -18,6 +18,8 @@ add_library(campaign_core STATIC
   plot/slip_curve.cpp
   plot/spreads.cpp
   report/accuracy_cost.cpp
+  report/cost_model.cpp
+  report/paper_tables.cpp
   report/table.cpp
   run/coordinator.cpp
   run/outcome.cpp

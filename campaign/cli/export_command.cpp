@@ -6,13 +6,12 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 #include <fstream>
-#include <map>
 #include <memory>
-#include <set>
 
 #include "cli/app.hpp"
 #include "cli/commands.hpp"
 #include "report/accuracy_cost.hpp"
+#include "report/paper_tables.hpp"
 #include "report/table.hpp"
 #include "store/campaign_store.hpp"
 #include "terra/time_series.hpp"
@@ -26,103 +25,14 @@ struct ExportOptions {
   double series_interval = 0.1;
 };
 
-std::string num(double v, int digits) { return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : "-"; }
-std::string with_error(double v, double se, int digits) {
-  if (!std::isfinite(v)) return "-";
-  return std::isfinite(se) ? fmt::format("{:.{}f} ± {:.{}f}", v, digits, se, digits) : num(v, digits);
-}
-double column(Statement& row, int c) { return row.column_is_null(c) ? NAN : row.column_double(c); }
-
 // Figs. 12b, 13b: for each slip, amplitude x wavenumber of the change against the flat control.
 void percent_change(SqliteDb& db, const ExportOptions& o, const std::string& study, std::ostream& out) {
   const TableFormat f = table_format(o.format);
-  Statement q = db.prepare(
-      "SELECT slip, amplitude, wavenumber, drawbar_pull_pct, drawbar_pull_pct_se, torque_pct, torque_pct_se, "
-      "run_id, flat_run_id FROM percent_change WHERE study = ? AND preset = ? ORDER BY slip, amplitude, wavenumber");
-  q.bind(1, study).bind(2, o.preset);
-  struct Cell {
-    double dp, dp_se, tq, tq_se;
-  };
-  std::map<double, std::map<std::pair<double, double>, Cell>> by_slip;
-  std::set<double> amplitudes, wavenumbers;
-  for (Statement& row : q.rows()) {
-    const double a = column(row, 1), w = column(row, 2);
-    // one rough run and one flat control per cell, or the table would be a guess
-    auto [cell, fresh] = by_slip[column(row, 0)].try_emplace({a, w}, Cell{column(row, 3), column(row, 4),
-                                                                          column(row, 5), column(row, 6)});
-    if (!fresh)
-      throw std::runtime_error(fmt::format(
-          "two comparisons for slip {} A {} m ω_p {} rad/m (runs {} against {}, and another): the study has more "
-          "than one run or flat control for that cell; give them different studies or presets", column(row, 0),
-          a, w, row.column_text(7), row.column_text(8)));
-    amplitudes.insert(a);
-    wavenumbers.insert(w);
+  for (const PercentChangeTable& t : percent_change_tables(percent_change_grid(db, study, o.preset), f)) {
+    if (f == TableFormat::kMarkdown) fmt::print(out, "\n### {}\n\n", t.title);
+    t.table.print(out, f);
   }
-  const auto cell = [](double v, double se) {
-    if (!std::isfinite(v)) return std::string("-");
-    // ~: the change is within two standard errors of zero (not distinguishable)
-    const bool unclear = !std::isfinite(se) || std::abs(v) < 2 * se;
-    return fmt::format("{:+.1f} ± {:.1f}{}", v, se, unclear ? " ~" : "");
-  };
-  for (const auto& [slip, cells] : by_slip)
-    for (const bool torque : {false, true}) {
-      if (f == TableFormat::kMarkdown)
-        fmt::print(out, "\n### slip {:.2f}: mean {} of the rough run against the flat control, %\n\n", slip,
-                   torque ? "driving torque" : "drawbar pull");
-      Table t;
-      t.header.push_back(f == TableFormat::kCsv ? "slip,quantity,amplitude_mm" : "A (mm) \\ ω_p");
-      if (f == TableFormat::kCsv) t.header = {"slip", "quantity", "amplitude_mm"};
-      for (double w : wavenumbers)
-        t.header.push_back(f == TableFormat::kCsv ? fmt::format("{:g}", w)
-                                                  : fmt::format("{:g} \"cycles/m\" ({:g} rad/m)", w, w));
-      for (double a : amplitudes) {
-        std::vector<std::string> row;
-        if (f == TableFormat::kCsv) row = {num(slip, 3), torque ? "torque" : "drawbar_pull"};
-        row.push_back(fmt::format("{:g}", a * 1e3));
-        for (double w : wavenumbers) {
-          const auto it = cells.find({a, w});
-          if (it == cells.end()) row.push_back("-");
-          else if (f == TableFormat::kCsv)
-            row.push_back(fmt::format("{:.6g}±{:.3g}", torque ? it->second.tq : it->second.dp,
-                                      torque ? it->second.tq_se : it->second.dp_se));
-          else row.push_back(torque ? cell(it->second.tq, it->second.tq_se) : cell(it->second.dp, it->second.dp_se));
-        }
-        t.rows.push_back(std::move(row));
-      }
-      t.print(out, f);
-    }
-  if (f == TableFormat::kMarkdown)
-    fmt::print(out, "\nChange = 100 (rough − flat) / |flat| ± its standard error (batch means of both runs, "
-                    "propagated); ~ marks a change within two standard errors of zero. The paper labels ω_p "
-                    "\"cycles/m\"; the values are angular wavenumbers in rad/m (PAPER.md §6).\n");
-}
-
-// Figs. 12a, 13a: min, quartiles and max per profile and slip.
-void spread(SqliteDb& db, const ExportOptions& o, const std::string& study, std::ostream& out) {
-  Statement q = db.prepare(
-      "SELECT slip, amplitude, wavenumber, quantity, min, p25, median, p75, max FROM spreads "
-      "WHERE study = ? AND preset = ? ORDER BY slip, quantity, amplitude, wavenumber");
-  q.bind(1, study).bind(2, o.preset);
-  Table t{{"slip", "quantity", "A (mm)", "ω_p (rad/m)", "min", "p25", "median", "p75", "max"}, {}};
-  for (Statement& row : q.rows())
-    t.rows.push_back({num(column(row, 0), 3), row.column_text(3), fmt::format("{:g}", column(row, 1) * 1e3),
-                      fmt::format("{:g}", column(row, 2)), num(column(row, 4), 3), num(column(row, 5), 3),
-                      num(column(row, 6), 3), num(column(row, 7), 3), num(column(row, 8), 3)});
-  t.print(out, table_format(o.format));
-}
-
-// Fig. 5: slip against drawbar pull, torque and sinkage.
-void slip_curve(SqliteDb& db, const ExportOptions& o, const std::string& study, std::ostream& out) {
-  Statement q = db.prepare(
-      "SELECT slip, held_slip, drawbar_pull, drawbar_pull_se, torque, torque_se, sinkage, sinkage_se, run_id "
-      "FROM run_results WHERE study = ? AND preset = ? AND status = 'done' ORDER BY slip");
-  q.bind(1, study).bind(2, o.preset);
-  Table t{{"slip", "held slip", "drawbar pull (N)", "torque (N m)", "sinkage (mm)", "run"}, {}};
-  for (Statement& row : q.rows())
-    t.rows.push_back({num(column(row, 0), 3), num(column(row, 1), 4), with_error(column(row, 2), column(row, 3), 2),
-                      with_error(column(row, 4), column(row, 5), 3),
-                      with_error(1e3 * column(row, 6), 1e3 * column(row, 7), 2), row.column_text(8)});
-  t.print(out, table_format(o.format));
+  if (f == TableFormat::kMarkdown) fmt::print(out, "\n{}\n", kPercentChangeNote);
 }
 
 // Fig. 7: time, torque and sinkage of each run, as means over intervals of the series.
@@ -147,7 +57,8 @@ void series(SqliteDb& db, const ExportOptions& o, const std::string& study, std:
       sum_s += sinkage[k];
       ++n;
       if (time[k] >= t0 + o.series_interval - 1e-12 || k + 1 == time.size()) {
-        t.rows.push_back({row.column_text(0), num(time[k], 3), num(sum_t / n, 4), num(1e3 * sum_s / n, 3)});
+        t.rows.push_back({row.column_text(0), number_cell(time[k], 3), number_cell(sum_t / n, 4),
+                          number_cell(1e3 * sum_s / n, 3)});
         t0 = time[k];
         sum_t = sum_s = 0;
         n = 0;
@@ -183,8 +94,8 @@ int export_table(ExportOptions o, const CliStreams& io) {
     if (!o.out.empty()) file.open(o.out);
     std::ostream& out = o.out.empty() ? io.out : file;
     if (o.table == "percent-change") percent_change(db, o, name, out);
-    else if (o.table == "spread") spread(db, o, name, out);
-    else if (o.table == "slip-curve") slip_curve(db, o, name, out);
+    else if (o.table == "spread") spread_table(db, name, o.preset).print(out, table_format(o.format));
+    else if (o.table == "slip-curve") slip_curve_table(slip_curve_rows(db, name, o.preset)).print(out, table_format(o.format));
     else if (o.table == "accuracy-cost") accuracy_cost(db, o, name, out);
     else series(db, o, name, out);
     const auto missing = runs_not_done(db, name, o.preset);

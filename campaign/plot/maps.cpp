@@ -7,6 +7,7 @@
 
 #include "plot/data.hpp"
 #include "plot/figures.hpp"
+#include "report/paper_tables.hpp"
 
 namespace campaign::plot {
 
@@ -51,7 +52,7 @@ Drawing percent_change_map(PlotContext& ctx, const Quantity& q) {
   for (const auto& [slip, cells] : by_slip) {
     out << "\n\n# slip " << slip << '\n';
     for (const Cell& c : cells) {
-      const bool clear = std::isfinite(c.se) && std::abs(c.pct) >= 2 * c.se;
+      const bool clear = !within_two_standard_errors(c.pct, c.se);
       out << index(wavenumbers, c.wavenumber) << ' ' << index(amplitudes, c.amplitude) << ' ' << dat(c.wavenumber)
           << ' ' << dat(1e3 * c.amplitude) << ' ' << dat(c.pct) << ' ' << dat(c.se) << ' ' << (clear ? 1 : 0) << '\n';
       if (std::isfinite(c.pct)) largest = std::max(largest, std::abs(c.pct));

@@ -4,18 +4,12 @@
 #include "plot/data.hpp"
 #include "plot/figures.hpp"
 #include "plot/published.hpp"
+#include "report/paper_tables.hpp"
 
 namespace campaign::plot {
 
-namespace {
-
-constexpr const char* kFlat =
-    "(amplitude IS NULL OR amplitude = 0) AND experiment IN ('slip_drive', 'rough_drive')";
-
-}  // namespace
-
 std::string applies_to_flat_sweep(PlotContext& ctx) {
-  Statement q = ctx.db.prepare(std::string("SELECT COUNT(DISTINCT slip) FROM run_results WHERE study = ? AND preset = ? AND ") + kFlat);
+  Statement q = ctx.db.prepare(std::string("SELECT COUNT(DISTINCT slip) FROM run_results WHERE study = ? AND preset = ? AND ") + kFlatDriveRuns);
   q.bind(1, ctx.study).bind(2, ctx.preset);
   q.step();
   return q.column_int64(0) >= 2 ? "" : "the study has no flat-soil drive runs at two or more slips";
@@ -25,7 +19,7 @@ Drawing slip_curve(PlotContext& ctx) {
   const char* figure = "slip-curve";
   Statement rows = ctx.db.prepare(std::string(
       "SELECT slip, drawbar_pull, drawbar_pull_se, sinkage, sinkage_se, torque, torque_se, experiment FROM run_results "
-      "WHERE study = ? AND preset = ? AND status = 'done' AND ") + kFlat + " ORDER BY slip");
+      "WHERE study = ? AND preset = ? AND status = 'done' AND ") + kFlatDriveRuns + " ORDER BY slip");
   rows.bind(1, ctx.study).bind(2, ctx.preset);
   std::ofstream out = data_file(ctx, "slip-curve.dat",
                                 "slip, drawbar pull N, its SE, sinkage mm, its SE, torque N m, its SE");

@@ -26,7 +26,7 @@ std::string cell(const MeanWithError& v, double scale, int digits, bool mark_unc
   if (!std::isfinite(v.mean)) return "-";
   std::string s = fmt::format("{:.{}f}", v.mean * scale, digits);
   if (std::isfinite(v.std_error)) s += fmt::format(" ± {:.{}f}", v.std_error * scale, digits);
-  if (mark_unclear && !(std::abs(v.mean) >= 2 * v.std_error)) s += " ~";
+  if (mark_unclear && within_two_standard_errors(v.mean, v.std_error)) s += " ~";
   return s;
 }
 

@@ -6,14 +6,11 @@
 #include <string>
 #include <vector>
 
+#include "report/paper_tables.hpp"
 #include "report/table.hpp"
 #include "store/sqlite_db.hpp"
 
 namespace campaign {
-
-struct MeanWithError {
-  double mean = 0.0, std_error = 0.0;  // NaN when missing
-};
 
 struct AccuracyCostRow {
   std::string run_id, label;

@@ -1,6 +1,9 @@
 #include "report/table.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <cmath>
 #include <ostream>
 #include <stdexcept>
 
@@ -22,6 +25,16 @@ TableFormat table_format(const std::string& name) {
   if (name == "md") return TableFormat::kMarkdown;
   if (name == "csv") return TableFormat::kCsv;
   throw std::invalid_argument("unknown format '" + name + "' (expected text, md or csv)");
+}
+
+std::string number_cell(double value, int digits) {
+  return std::isfinite(value) ? fmt::format("{:.{}f}", value, digits) : "-";
+}
+
+std::string error_cell(double value, double std_error, int digits) {
+  if (!std::isfinite(value)) return "-";
+  return std::isfinite(std_error) ? fmt::format("{:.{}f} ± {:.{}f}", value, digits, std_error, digits)
+                                  : number_cell(value, digits);
 }
 
 void Table::print(std::ostream& out, TableFormat format) const {

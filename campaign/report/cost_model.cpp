@@ -1,0 +1,82 @@
+#include "report/cost_model.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <vector>
+
+namespace campaign {
+
+double CostModel::core_seconds_per_step(double spheres) const { return c * std::pow(spheres, alpha); }
+
+CostModel measured_cost_model(SqliteDb& db) {
+  CostModel m;
+  Statement q = db.prepare(
+      "SELECT r.soil_particles, COALESCE(NULLIF(r.cpu_seconds, 0), r.wall_seconds * r.threads) / (r.simulated_time / p.value) "
+      "FROM runs r JOIN run_params p ON p.run_id = r.id AND p.name = 'drive.dt' "
+      "WHERE r.status = 'done' AND r.wall_seconds > 0 AND r.soil_particles > 0 AND r.resumed_from_step = 0");
+  std::vector<double> x, y;  // log N, log core-seconds per step
+  for (Statement& row : q.rows()) {
+    x.push_back(std::log(row.column_double(0)));
+    y.push_back(std::log(row.column_double(1)));
+  }
+  const double n = static_cast<double>(x.size());
+  if (x.empty()) return m;
+  const double mx = std::accumulate(x.begin(), x.end(), 0.0) / n, my = std::accumulate(y.begin(), y.end(), 0.0) / n;
+  double sxx = 0, sxy = 0;
+  for (size_t k = 0; k < x.size(); ++k) {
+    sxx += (x[k] - mx) * (x[k] - mx);
+    sxy += (x[k] - mx) * (y[k] - my);
+  }
+  const bool fit = x.size() >= 3 && sxx / n > 0.25;  // N spread over more than a factor ~1.6
+  m.alpha = fit ? sxy / sxx : 1.0;
+  m.c = std::exp(my - m.alpha * mx);
+  double scatter = 0;
+  for (size_t k = 0; k < x.size(); ++k) scatter += std::pow(y[k] - std::log(m.c) - m.alpha * x[k], 2);
+  m.source = fmt::format("measured on {} done runs in {}: core-s per step = {:.3g} N^{:.2f}, scatter ×{:.2f}",
+                         x.size(), db.path(), m.c, m.alpha, std::exp(std::sqrt(scatter / n)));
+  return m;
+}
+
+double estimated_spheres(const SceneFile& s) {
+  // grain diameters uniform in [a, b]: E[d^3] = (b^4 - a^4) / (4 (b - a))
+  const double a = s.block.min_diameter, b = s.block.max_diameter;
+  const double d3 = b > a ? (b * b * b * b - a * a * a * a) / (4 * (b - a)) : a * a * a;
+  return 0.57 * s.bed.width * s.bed.length * s.bed.depth / (M_PI / 6 * d3);
+}
+
+RunCost estimated_run_cost(const SceneFile& scene, const CostModel& model) {
+  const terra::WheelTestParams& d = scene.drive;
+  RunCost cost{};
+  cost.simulated_seconds = d.rest_time + d.ramp_time + d.hold_time;
+  cost.steps = cost.simulated_seconds / d.dt;
+  cost.spheres = estimated_spheres(scene);
+  cost.core_seconds = model.core_seconds_per_step(cost.spheres) * cost.steps;
+  return cost;
+}
+
+std::map<std::string, std::string> run_statuses(SqliteDb& db) {
+  std::map<std::string, std::string> out;
+  Statement q = db.prepare("SELECT id, status FROM runs");
+  for (Statement& row : q.rows()) out[row.column_text(0)] = row.column_text(1);
+  return out;
+}
+
+PresetCost preset_cost(const Study& study, const std::map<std::string, std::string>& statuses,
+                       const CostModel& model) {
+  PresetCost cost{study.preset, static_cast<int>(study.runs.size()), 0, 0.0};
+  for (const StudyRun& r : study.runs) {
+    const auto it = statuses.find(r.id);
+    if (it != statuses.end() && it->second == "done") ++cost.done;
+    else cost.core_seconds_left += estimated_run_cost(r.scene, model).core_seconds;
+  }
+  return cost;
+}
+
+double estimated_wall_seconds(const PresetCost& cost, int workers) {
+  return cost.core_seconds_left / std::max(1, std::min(workers, cost.runs - cost.done));
+}
+
+}  // namespace campaign
