@@ -64,31 +64,26 @@ int plot_figures(PlotOptions o, const CliStreams& io) {
         o.gnuplot, fmt::format("campaign plot {} --preset {} --db {} --out {}{}", o.study, o.preset, o.db, o.out,
                                only ? " --figure " + o.figure : "")};
     int drawn = 0, failed = 0;
+    using Kind = plot::FigureOutcome::Kind;
     for (const plot::Figure& f : plot::figures()) {
-      if (only && only != &f) continue;
-      if (const std::string why = f.applies(ctx); !why.empty()) {
-        if (only) {
-          fmt::print(io.err, "campaign plot: {} does not apply to {} preset {}: {}\n", f.name, *study, o.preset, why);
-          return 3;
-        }
-        fmt::print(io.out, "skipped {}: {}\n", f.name, why);
-        continue;
-      }
-      try {
-        const plot::Drawing d = f.draw(ctx);
-        plot::render(f, ctx, d, render);
+      if (only ? only != &f : f.on_request) continue;
+      const plot::FigureOutcome got = plot::draw_figure(f, ctx, render);
+      if (got.kind == Kind::kDrawn) {
         fmt::print(io.out, "drew {0}: {1}/{0}.png, {1}/{0}.svg (script {1}/{0}.gp)\n", f.name, o.out);
-        for (const std::string& note : d.notes) fmt::print(io.out, "  {}\n", note);
+        for (const std::string& note : got.notes) fmt::print(io.out, "  {}\n", note);
         ++drawn;
-      } catch (const plot::MissingData& e) {
-        if (only) {
-          fmt::print(io.err, "campaign plot: cannot draw {}\n", e.what());
-          return 3;
-        }
-        fmt::print(io.out, "skipped {}\n", e.what());
-      } catch (const std::exception& e) {
-        fmt::print(io.err, "campaign plot: {}: {}\n", f.name, e.what());
+      } else if (got.kind == Kind::kFailed) {
+        fmt::print(io.err, "campaign plot: {}: {}\n", f.name, got.why);
         ++failed;
+      } else if (only) {
+        if (got.kind == Kind::kNotApplicable)
+          fmt::print(io.err, "campaign plot: {} does not apply to {} preset {}: {}\n", f.name, *study, o.preset, got.why);
+        else fmt::print(io.err, "campaign plot: cannot draw {}\n", got.why);
+        return 3;
+      } else if (got.kind == Kind::kNotApplicable) {
+        fmt::print(io.out, "skipped {}: {}\n", f.name, got.why);
+      } else {
+        fmt::print(io.out, "skipped {}\n", got.why);  // MissingData names the figure
       }
     }
     if (failed > 0) return 2;

@@ -38,6 +38,8 @@ struct Figure {
   // "" when the study's runs call for this figure, else why not (the reason it is skipped)
   std::string (*applies)(PlotContext& ctx);
   Drawing (*draw)(PlotContext& ctx);  // throws MissingData
+  // drawn only when named (campaign plot --figure; campaign report draws it for each run)
+  bool on_request = false;
 };
 
 std::span<const Figure> figures();

@@ -38,6 +38,10 @@ constexpr std::array kFigures{
     Figure{"accuracy-cost",
            "fidelity ladder: each level's difference from the finest run of its scene against its CPU cost",
            &applies_to_ladder, &accuracy_cost},
+    Figure{"run-series",
+           "one run's drawbar pull, driving torque and sinkage against time, the averaging window shaded (--run; "
+           "default the study's first run with series); drawn only when named",
+           &applies_to_any_run, &run_series, /*on_request=*/true},
 };
 
 }  // namespace

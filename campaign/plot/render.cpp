@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <fstream>
 #include <sstream>
@@ -53,8 +54,8 @@ void render(const Figure& figure, const PlotContext& ctx, const Drawing& d, cons
     if (!gp) throw std::runtime_error("cannot write " + script.string());
     gp << fmt::format(
         "# {}: {}\n# study {} preset {}; made by: {}\n"
-        "# Edit and re-run in this folder: gnuplot {}.gp (writes {}.png and {}.svg from the .dat files)\n"
-        "do for [format in \"png svg\"] {{\n"
+        "# Edit and re-run in this folder: gnuplot {}.gp (writes {}.{{{}}} from the .dat files)\n"
+        "do for [format in \"{}\"] {{\n"
         "  if (format eq \"png\") {{\n"
         "    set terminal pngcairo size {},{} font \"DejaVu Sans,10\" noenhanced\n"
         "  }} else {{\n"
@@ -65,8 +66,9 @@ void render(const Figure& figure, const PlotContext& ctx, const Drawing& d, cons
         "  unset multiplot\n"
         "  set output\n"
         "}}\n",
-        name, figure.description, ctx.study, ctx.preset, options.made_by, name, name, name, d.width, d.height,
-        d.width, d.height, name, d.body);
+        name, figure.description, ctx.study, ctx.preset, options.made_by, name, name,
+        fmt::join(options.formats, ","), fmt::join(options.formats, " "), d.width, d.height, d.width, d.height, name,
+        d.body);
   }
   const std::filesystem::path log = ctx.out_dir / (name + ".gnuplot.log");
   const int code = run_in(ctx.out_dir, options.gnuplot, name + ".gp", log);
@@ -78,11 +80,26 @@ void render(const Figure& figure, const PlotContext& ctx, const Drawing& d, cons
     throw std::runtime_error(
         fmt::format("gnuplot failed (exit {}) on {}:\n{}", code, script.string(), tail(log)));
   if (std::filesystem::file_size(log) == 0) std::filesystem::remove(log);
-  for (const char* ext : {".png", ".svg"}) {
+  for (const std::string& format : options.formats) {
+    const std::string ext = "." + format;
     const std::filesystem::path image = ctx.out_dir / (name + ext);
     if (!std::filesystem::exists(image) || std::filesystem::file_size(image) == 0)
       throw std::runtime_error(fmt::format("gnuplot ran {} but left no {} ({}):\n{}", script.string(),
                                            image.string(), ext, tail(log)));
+  }
+}
+
+FigureOutcome draw_figure(const Figure& figure, PlotContext& ctx, const RenderOptions& options) {
+  using Kind = FigureOutcome::Kind;
+  if (std::string why = figure.applies(ctx); !why.empty()) return {Kind::kNotApplicable, std::move(why), {}};
+  try {
+    const Drawing d = figure.draw(ctx);
+    render(figure, ctx, d, options);
+    return {Kind::kDrawn, "", d.notes};
+  } catch (const MissingData& e) {
+    return {Kind::kMissingData, e.what(), {}};
+  } catch (const std::exception& e) {
+    return {Kind::kFailed, e.what(), {}};
   }
 }
 

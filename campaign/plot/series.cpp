@@ -1,6 +1,7 @@
 // The figures drawn from runs' series samples (table series_samples): Fig. 9 (one
 // profile period of one run), Figs. 10, 11 (the wheel's path over the profile) and
 // Fig. 7 (digging).
+#include <algorithm>
 #include <numbers>
 
 #include "plot/data.hpp"
@@ -45,7 +46,69 @@ std::vector<double> rough_values(PlotContext& ctx, const std::string& column) {
   return out;
 }
 
+// The study's first run (in study order) with series samples in the database.
+std::string first_run_with_series(PlotContext& ctx) {
+  const auto ids = column_texts(ctx, "SELECT m.run_id FROM study_runs m WHERE m.study = ? AND m.preset = ? AND "
+                                     "EXISTS (SELECT 1 FROM series_samples s WHERE s.run_id = m.run_id) "
+                                     "ORDER BY m.position LIMIT 1");
+  if (ids.empty()) missing(ctx, "run-series", "no run of the study has series samples in the database");
+  return ids.front();
+}
+
+std::string label_of(PlotContext& ctx, const std::string& run) {
+  Statement q = ctx.db.prepare("SELECT label FROM study_runs WHERE study = ? AND preset = ? AND run_id = ?");
+  q.bind(1, ctx.study).bind(2, ctx.preset).bind(3, run);
+  return q.step() ? q.column_text(0) : "";
+}
+
 }  // namespace
+
+std::string applies_to_any_run(PlotContext& ctx) {
+  return count_runs(ctx, "status = 'done'") > 0 ? "" : "the study has no done run";
+}
+
+Drawing run_series(PlotContext& ctx) {
+  const char* figure = "run-series";
+  const std::string run = ctx.run.empty() ? first_run_with_series(ctx) : ctx.run;
+  const std::vector<Sample> samples = series_of(ctx, figure, run);
+  // at most ~300 points a line, each the mean of consecutive samples: enough for a
+  // 900-pixel figure, and an SVG small enough to inline once per run in a report
+  const std::size_t group = std::max<std::size_t>(1, (samples.size() + 299) / 300);
+  std::ofstream out = data_file(ctx, "run-series.dat",
+                                fmt::format("time s, drawbar pull N, driving torque N m, sinkage mm (run {}; means of "
+                                            "{} consecutive series samples)", run, group));
+  bool any[3] = {false, false, false};
+  for (std::size_t k = 0; k < samples.size(); k += group) {
+    const std::size_t n = std::min(group, samples.size() - k);
+    double mean[4] = {0, 0, 0, 0};
+    for (std::size_t j = k; j < k + n; ++j) {
+      const double v[4] = {samples[j].time, samples[j].drawbar_pull, samples[j].torque, 1e3 * samples[j].sinkage};
+      for (int c = 0; c < 4; ++c) mean[c] += v[c] / static_cast<double>(n);
+    }
+    out << dat(mean[0]) << ' ' << dat(mean[1]) << ' ' << dat(mean[2]) << ' ' << dat(mean[3]) << '\n';
+    for (int c = 0; c < 3; ++c) any[c] = any[c] || std::isfinite(mean[c + 1]);
+  }
+  const auto [start, end] = window_of(ctx, run);
+  Drawing d;
+  d.width = 900;
+  d.height = 600;
+  // the same margins in every panel, so that their time axes (and the window) line up
+  d.body = fmt::format("set multiplot layout 3,1 title {}\nset grid ytics\nset key off\nset lmargin 10\nset rmargin 3\n",
+                       quoted(fmt::format("{}: run {} ({}), averaging window shaded", ctx.study, run, label_of(ctx, run))));
+  if (std::isfinite(start) && std::isfinite(end))
+    d.body += fmt::format("set object 1 rect from {}, graph 0 to {}, graph 1 behind fc \"#dde6f0\" fs solid 1.0 noborder\n",
+                          dat(start), dat(end));
+  const std::pair<int, const char*> panels[] = {{2, "drawbar pull (N)"}, {3, "driving torque (N m)"}, {4, "sinkage (mm)"}};
+  for (int k = 0; k < 3; ++k) {
+    const auto [column, label] = panels[k];
+    d.body += fmt::format("set ylabel \"{}\"\n{}", label, k == 2 ? "set xlabel \"time (s)\"\n" : "");
+    d.body += any[k] ? fmt::format("plot \"run-series.dat\" using 1:{} with lines lw 1.2 lc \"#2166ac\"\n", column)
+                     : "set label 2 \"no values\" at graph 0.5, 0.5 center\nplot NaN\nunset label 2\n";
+  }
+  d.notes.push_back(fmt::format("run-series: run {}, {} series samples from the database{}", run, samples.size(),
+                                group > 1 ? fmt::format(", drawn as means of {} consecutive samples", group) : ""));
+  return d;
+}
 
 std::string applies_to_digging(PlotContext& ctx) {
   return count_runs(ctx, "experiment = 'digging'") > 0 ? "" : "the study has no digging runs";

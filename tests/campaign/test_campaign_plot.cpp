@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "cli_runner.hpp"
+#include "known_runs.hpp"
 #include "store/campaign_store.hpp"
 #include "store/series_samples.hpp"
 
@@ -75,36 +76,6 @@ scene:
   bed: {width: 0.2 m, length: 0.5 m, depth: 0.04 m}
 )";
 
-campaign::RunOutcome outcome(double dp, double torque) {
-  campaign::RunOutcome o;
-  o.status = "done";
-  o.simulated_time = 3.0;
-  o.window_start = 1.0;
-  o.window_end = 3.0;
-  o.metrics["drawbar_pull"] = {{"mean", dp}, {"std_error", 0.5}, {"min", dp - 3}, {"p25", dp - 1},
-                               {"p50", dp},  {"p75", dp + 1},    {"max", dp + 4}};
-  o.metrics["torque"] = {{"mean", torque}, {"std_error", 0.1}, {"min", torque - 1}, {"p25", torque - 0.3},
-                         {"p50", torque},  {"p75", torque + 0.2}, {"max", torque + 1}};
-  o.metrics["sinkage"] = {{"mean", 0.01}, {"std_error", 0.001}};
-  return o;
-}
-
-// 3000 rows over 3 s at 0.1 m/s, as a run's series file holds them.
-terra::TimeSeries synthetic_series(double amplitude, double wavenumber) {
-  terra::TimeSeries s;
-  for (const char* name : {"time", "x", "z", "drawbar_pull", "torque", "sinkage", "slip", "contacts"})
-    s.columns.push_back({name, "", ""});
-  s.values.resize(s.columns.size());
-  for (int k = 0; k < 3000; ++k) {
-    const double t = 1e-3 * k, x = 0.1 * t, profile = amplitude * std::sin(wavenumber * x);
-    const double sinkage = 0.01 + 0.3 * profile;
-    const double row[] = {t, x, profile - sinkage + 0.125, 10 + 5 * std::sin(40 * t), 3 + std::cos(40 * t), sinkage,
-                          0.3, 100.0};
-    for (std::size_t c = 0; c < s.columns.size(); ++c) s.values[c].push_back(row[c]);
-  }
-  return s;
-}
-
 // The three studies in one database, every run done; series for all but `without_series`.
 std::string known_database(const std::string& name, const std::string& without_series = "") {
   const std::string db = tmp(name + ".db");
@@ -117,11 +88,11 @@ std::string known_database(const std::string& name, const std::string& without_s
     store.register_study(study);
     for (const campaign::StudyRun& r : study.runs) {
       const double a = r.scene.bed.profile.amplitude, slip = r.scene.drive.slip;
-      store.record_outcome(r.id, outcome(20 * slip - 2 + 300 * a, 4 * slip + 100 * a * (slip < 0.1 ? 1 : -1)), 1);
+      store.record_outcome(r.id, known_runs::outcome(20 * slip - 2 + 300 * a, 4 * slip + 100 * a * (slip < 0.1 ? 1 : -1)), 1);
       if (r.id == without_series) continue;
       campaign::Transaction t(store.db());  // one commit, not one per row
       campaign::store_series_samples(store.db(), r.id,
-                                     campaign::downsample(synthetic_series(a, r.scene.bed.profile.wavenumber)));
+                                     campaign::downsample(known_runs::synthetic_series(a, r.scene.bed.profile.wavenumber)));
       t.commit();
     }
   }
@@ -131,7 +102,7 @@ std::string known_database(const std::string& name, const std::string& without_s
 }  // namespace
 
 TEST_CASE("series samples: means of consecutive rows, at most the cap", "[plot][store]") {
-  const terra::TimeSeries s = synthetic_series(0.01, 32.2);
+  const terra::TimeSeries s = known_runs::synthetic_series(0.01, 32.2);
   const campaign::SeriesSamples d = campaign::downsample(s, 1000);
   REQUIRE(d.rows.size() == 1000);  // 3000 rows in threes
   CHECK(d.source_rows.front() == 3);
@@ -183,7 +154,7 @@ TEST_CASE("campaign plot stores missing series samples from the work folder's se
   fs::remove_all(work);
   fs::create_directories(work / "runs" / id);
   {
-    const terra::TimeSeries s = synthetic_series(0.005, 32.2);
+    const terra::TimeSeries s = known_runs::synthetic_series(0.005, 32.2);
     std::vector<terra::SeriesColumn> columns = s.columns;
     terra::TimeSeriesWriter w(work / "runs" / id / "series.h5", columns);
     for (std::size_t k = 0; k < s.rows(); ++k) {
@@ -257,15 +228,7 @@ TEST_CASE("export and plot accuracy-cost: cost and means per level against the f
   using Cli = test_cli::Result;
   using test_cli::run;
   const std::string study_file = tmp("ladder.yaml");
-  std::ofstream(study_file) << R"(study: ladder
-scene:
-  experiment: rough_drive
-  wheel: {type: mer}
-  bed: {width: 0.2 m, length: 0.5 m, depth: 0.04 m}
-  drive: {slip: 0.3, hold: 3 s, dt_fraction: 0.45}
-matrix:
-  - rows: [{bed.grain_scale: 1}, {bed.grain_scale: 2}, {bed.grain_scale: 4}]
-)";
+  std::ofstream(study_file) << known_runs::kLadderStudy;
   const std::string db = tmp("ladder.db");
   std::filesystem::remove(db);
   {
@@ -276,7 +239,7 @@ matrix:
     const double pulls[] = {10.0, 12.0, 13.0}, errors[] = {0.5, 0.3, 0.4};
     const int soil[] = {80000, 10000, 1250};
     for (int k = 0; k < 3; ++k) {
-      campaign::RunOutcome o = outcome(pulls[k], 2.0 + k);
+      campaign::RunOutcome o = known_runs::outcome(pulls[k], 2.0 + k);
       o.metrics["drawbar_pull"]["std_error"] = errors[k];
       o.simulated_time = 1.0;
       o.soil_particles = soil[k];
