@@ -5,6 +5,7 @@ add_library(campaign_core STATIC
   cli/plan_command.cpp
   cli/plot_command.cpp
   cli/query_command.cpp
+  cli/report_command.cpp
   cli/run_command.cpp
   cli/run_one_command.cpp
   cli/status_command.cpp
@@ -18,7 +19,14 @@ add_library(campaign_core STATIC
   plot/slip_curve.cpp
   plot/spreads.cpp
   report/accuracy_cost.cpp
+  report/atomic_file.cpp
   report/cost_model.cpp
+  report/html/html_table.cpp
+  report/html/inline_svg.cpp
+  report/html/report_figures.cpp
+  report/html/report_model.cpp
+  report/html/report_page.cpp
+  report/html/study_report.cpp
   report/paper_tables.cpp
   report/table.cpp
   run/coordinator.cpp

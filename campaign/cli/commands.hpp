@@ -9,12 +9,17 @@
 
 namespace campaign {
 
+namespace html {
+struct ReportOptions;
+}
+
 Subcommand add_plan_command(CLI::App& parent, const CliStreams& streams);
 Subcommand add_run_command(CLI::App& parent, const CliStreams& streams);
 Subcommand add_status_command(CLI::App& parent, const CliStreams& streams);
 Subcommand add_query_command(CLI::App& parent, const CliStreams& streams);
 Subcommand add_export_command(CLI::App& parent, const CliStreams& streams);
 Subcommand add_plot_command(CLI::App& parent, const CliStreams& streams);
+Subcommand add_report_command(CLI::App& parent, const CliStreams& streams);
 Subcommand add_run_one_command(CLI::App& parent, const CliStreams& streams);
 Subcommand add_worker_command(CLI::App& parent, const CliStreams& streams);
 
@@ -28,6 +33,12 @@ std::optional<Study> load_study_or_report(const std::string& command, const std:
 // a bad file on err.
 std::optional<std::string> study_name_or_report(const std::string& command, const std::string& study,
                                                 std::string& preset, std::ostream& err);
+
+// For `campaign report` and `campaign run --report`: false after printing why on err when
+// o.out must not be written (html::refuse_report_target); else loads the study file's
+// presets into o for the cost projection (study: nullptr when given by name).
+bool prepare_report_or_report(const std::string& command, const Study* study, html::ReportOptions& o,
+                              std::ostream& err);
 
 // --db with its default (campaign.db in the working folder), for every command that reads it.
 void add_store_options(CLI::App& cmd, std::string& db);

@@ -16,3 +16,5 @@ add_dependencies(test_campaign_run campaign)
 target_compile_definitions(test_campaign_run PRIVATE CAMPAIGN_EXE="$<TARGET_FILE:campaign>")
 # Runs gnuplot (installed by scripts/install-deps.sh) on figures of known rows.
 wheelsoil_add_test(test_campaign_plot LABEL campaign SOURCES test_campaign_plot.cpp LIBS campaign_core)
+# campaign report on known rows (gnuplot draws its figures, as for campaign plot).
+wheelsoil_add_test(test_campaign_report LABEL campaign SOURCES test_campaign_report.cpp LIBS campaign_core)
