@@ -8,6 +8,7 @@
 
 #include "cli/app.hpp"
 #include "cli/commands.hpp"
+#include "report/html/study_report.hpp"
 #include "run/coordinator.hpp"
 #include "store/campaign_store.hpp"
 
@@ -18,14 +19,57 @@ namespace {
 struct RunOptions {
   std::string study, preset;
   CampaignOptions campaign;
-  std::string db = kDefaultDatabase, work_dir = ".campaign";
+  std::string db = kDefaultDatabase, work_dir = ".campaign", report;
 };
+
+// --report: the coordinator calls it every report_interval and at the end. A report that
+// cannot be written is a warning (said once while the reason stays), never the campaign's end.
+class LiveReport {
+ public:
+  LiveReport(html::ReportOptions options, const CliStreams& io) : report_(std::move(options)), io_(io) {}
+
+  void operator()(bool finished) {
+    const std::string out = report_.options().out.string();
+    try {
+      const html::WrittenReport written = report_.write();
+      if (finished) fmt::print(io_.out, "report: {} ({} runs, {} figures)\n", out, written.runs, written.figures);
+      warn(written.failed_figures.empty()
+               ? ""
+               : fmt::format("the report {} lacks figures: {}", out, fmt::join(written.failed_figures, "; ")));
+    } catch (const std::exception& e) {
+      warn(fmt::format("the report {} was not rewritten: {}", out, e.what()));
+    }
+  }
+
+ private:
+  void warn(const std::string& what) {
+    if (!what.empty() && what != last_warning_) fmt::print(io_.err, "campaign run: warning: {}\n", what);
+    last_warning_ = what;
+  }
+
+  html::StudyReport report_;
+  const CliStreams& io_;
+  std::string last_warning_;
+};
+
+std::function<void(bool)> live_report(const RunOptions& o, const Study& study, const CliStreams& io) {
+  html::ReportOptions options;
+  options.db = o.db;
+  options.out = o.report;
+  options.inputs = {study.name, study.preset, {}, o.work_dir, version_line(),
+                    fmt::format("campaign run {} --preset {} --db {} --report {} (live, every {:g} s)", o.study,
+                                study.preset, o.db, o.report, o.campaign.report_interval)};
+  if (!prepare_report_or_report("run", &study, options, io.err)) return nullptr;
+  auto report = std::make_shared<LiveReport>(std::move(options), io);
+  return [report](bool finished) { (*report)(finished); };
+}
 
 int run(RunOptions& o, const CliStreams& io) {
   const std::optional<Study> study = load_study_or_report("run", o.study, o.preset, io.err);
   if (!study) return 2;
   o.campaign.db = o.db;
   o.campaign.work_dir = o.work_dir;
+  if (!o.report.empty() && !(o.campaign.report = live_report(o, *study, io))) return 2;
   return run_campaign(*study, o.campaign, io.out, io.err);
 }
 
@@ -73,6 +117,11 @@ Subcommand add_run_command(CLI::App& parent, const CliStreams& streams) {
   cmd->add_option("--checkpoint-interval", o->campaign.checkpoint_interval,
                   "wall seconds between a run's checkpoints")->capture_default_str();
   cmd->add_flag("--quiet-progress", o->campaign.force_quiet, "log lines instead of a live progress line");
+  cmd->add_option("--report", o->report,
+                  "keep the study's HTML report (as campaign report writes it) in this file, rewritten atomically "
+                  "every --report-interval and at the end");
+  cmd->add_option("--report-interval", o->campaign.report_interval, "wall seconds between rewrites of --report")
+      ->capture_default_str()->check(CLI::PositiveNumber);
   return {cmd, [o, &streams]() { return run(*o, streams); }};
 }
 

@@ -97,10 +97,15 @@ class Coordinator {
       pump(500);
       reap();
       show_progress();
+      if (o_.report && now() - last_report_ >= o_.report_interval) {
+        last_report_ = now();
+        o_.report(false);
+      }
     }
     if (tty_) fmt::print(out_, "\n");
     fmt::print(out_, "study {} (preset {}): {} done, {} failed, {} interrupted, {} not run\n", study_.name,
                study_.preset, done_, failed_, interrupted_, queue_.size());
+    if (o_.report) o_.report(true);
     if (stopping_) return 130;
     return failed_ > 0 || !queue_.empty() ? 1 : 0;
   }
@@ -413,7 +418,7 @@ class Coordinator {
   int lock_fd_ = -1;
   static constexpr int kMaxKills = 3;  // a run killed more often than this in one campaign fails
   std::map<size_t, int> kills_;
-  double done_sim_ = 0, done_wall_ = 0, last_status_ = 0;
+  double done_sim_ = 0, done_wall_ = 0, last_status_ = 0, last_report_ = -1e300;
 };
 
 }  // namespace

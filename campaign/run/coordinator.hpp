@@ -10,6 +10,7 @@
 //   <work>/runs/<run id>/outcome.yaml  what the worker reported
 //   <work>/runs/<run id>/series.h5, checkpoint.h5
 #include <filesystem>
+#include <functional>
 #include <iosfwd>
 #include <string>
 
@@ -27,6 +28,11 @@ struct CampaignOptions {
   double checkpoint_interval = 300.0; // wall seconds between a run's checkpoints
   std::filesystem::path executable;   // the campaign binary the workers run (default /proc/self/exe)
   bool force_tty = false, force_quiet = false;  // progress display: live line or log lines
+  // Called by the main loop between its polls (never inside a database write): at the
+  // first pass, then at most once per report_interval wall seconds, and once after the
+  // last run ends (finished = true). campaign run --report rewrites the report in it.
+  std::function<void(bool finished)> report;
+  double report_interval = 60.0;
 };
 
 std::filesystem::path run_dir(const CampaignOptions& o, const std::string& run_id);

@@ -218,3 +218,42 @@ TEST_CASE("Ctrl-C stops a campaign cleanly: its runs are recorded as interrupted
   REQUIRE(wait_exit(start(run_args(study, c), c + "/out2.txt")) == 0);
   CHECK(count(db, "SELECT COUNT(*) FROM runs WHERE status = 'done'") == 3);
 }
+
+TEST_CASE("campaign run --report keeps a live report, rewritten whole while it runs and at the end",
+          "[campaign][run][report]") {
+  const std::string study = tmp("tiny_run_report.yaml");
+  std::ofstream(study) << kTinyStudy;
+  const std::string d = tmp("campaign_report");
+  fs::remove_all(d);
+  fs::create_directories(d);
+  const std::string page = d + "/live.html";
+  // refused before anything runs: a report in a folder that does not exist
+  std::vector<std::string> bad = run_args(study, d);
+  for (const char* a : {"--report", "/nonexistent/folder/live.html"}) bad.push_back(a);
+  CHECK(wait_exit(start(bad, d + "/bad.txt")) == 2);
+  CHECK_THAT(read(d + "/bad.txt"), Catch::Matchers::Contains("the folder /nonexistent/folder of --out"));
+  CHECK_FALSE(fs::exists(d + "/campaign.db"));
+
+  std::vector<std::string> args = run_args(study, d);
+  for (const char* a : {"--report", page.c_str(), "--report-interval", "1"}) args.push_back(a);
+  const pid_t coordinator = start(args, d + "/out.txt");
+  // while it runs, the page shows runs running, and is always whole when read
+  bool seen_running = false;
+  int status = 0;
+  while (waitpid(coordinator, &status, WNOHANG) == 0) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    if (!fs::exists(page)) continue;
+    const std::string text = read(page);
+    CHECK(text.substr(text.size() - 8) == "</html>\n");
+    seen_running = seen_running || text.find("running since") != std::string::npos;
+  }
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+  CHECK(seen_running);
+  const std::string out = read(d + "/out.txt");
+  CHECK_THAT(out, Catch::Matchers::Contains("report: " + page + " (3 runs, "));
+  const std::string text = read(page);
+  CHECK(occurrences(text, "<tr data-key=") == 3);
+  CHECK_THAT(text, Catch::Matchers::Contains("3 in all: <span class=\"st-done\">3 done</span>"));
+  CHECK(occurrences(text, "data-figure=\"run-series\"") == 3);  // each run's series, from the database
+}
