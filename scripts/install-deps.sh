@@ -18,6 +18,12 @@ packages=(
 if [[ "${WHEELSOIL_WITH_LIGGGHTS:-0}" == "1" ]]; then
   packages+=(liggghts)
 fi
+# The browser tests of `campaign report` (ctest --preset browser, label browser): Debian's
+# Chromium, run headless in a network namespace of its own (unshare, from util-linux).
+# Only where those tests run: .ci/run asks for it with WHEELSOIL_WITH_BROWSER=1.
+if [[ "${WHEELSOIL_WITH_BROWSER:-0}" == "1" ]]; then
+  packages+=(chromium util-linux)
+fi
 # Optional extras: ParaView for scripts/render_snapshot.py (large); Debian's ParaView
 # renders through X only, so xvfb gives it a display on a headless machine.
 if [[ "${WHEELSOIL_WITH_PARAVIEW:-0}" == "1" ]]; then

@@ -18,3 +18,6 @@ target_compile_definitions(test_campaign_run PRIVATE CAMPAIGN_EXE="$<TARGET_FILE
 wheelsoil_add_test(test_campaign_plot LABEL campaign SOURCES test_campaign_plot.cpp LIBS campaign_core)
 # campaign report on known rows (gnuplot draws its figures, as for campaign plot).
 wheelsoil_add_test(test_campaign_report LABEL campaign SOURCES test_campaign_report.cpp LIBS campaign_core)
+# The report in headless chromium (label browser: ctest --preset browser; chromium from
+# WHEELSOIL_WITH_BROWSER=1 scripts/install-deps.sh, as .ci/run installs it).
+wheelsoil_add_test(test_report_browser LABEL browser SOURCES test_report_browser.cpp LIBS campaign_core)
