@@ -113,3 +113,23 @@ TEST_CASE("the browser checks fail on a broken sort, a URL, and a wrong count", 
     CHECK_THAT(c.output, Contains(fmt::format("FAIL  dump-dom: {} figures", kFigures)));
   }
 }
+
+TEST_CASE("the committed report of results/ passes the same checks", "[browser]") {
+  const fs::path page = fs::path(WHEELSOIL_SOURCE_DIR) / "results" / "rough_terrain.html";
+  REQUIRE(fs::exists(page));
+  // what the page must show, counted in the committed database (opened read-only)
+  campaign::SqliteDb db = campaign::SqliteDb::open(fs::path(WHEELSOIL_SOURCE_DIR) / "results" / "campaign.db",
+                                                   campaign::OpenMode::ReadOnly);
+  campaign::Statement q = db.prepare(
+      "SELECT COUNT(*), SUM(EXISTS (SELECT 1 FROM series_samples s WHERE s.run_id = m.run_id)) FROM study_runs m "
+      "WHERE m.study = 'rough_terrain' AND m.preset = 'default'");
+  REQUIRE(q.step());
+  const int runs = static_cast<int>(q.column_int64(0)), with_series = static_cast<int>(q.column_int64(1));
+  CHECK(runs == 63);
+  // the rough-terrain study's 7 figures (as report_fixture's) and one series figure a run
+  const Checked c = check_in_browser(page, runs, report_fixture::kStudyFigures + with_series,
+                                     "--tables runs projection change-drawbar-pull-0.05 spread-table slip-curve-table");
+  INFO(c.output);
+  CHECK(c.code == 0);
+  CHECK_THAT(c.output, Contains("all checks passed"));
+}
