@@ -18,10 +18,10 @@ with the same N, S, settle time and --threads 2. The last line is the ratio ours
   scripts/liggghts_bench.py --build build/release --particles 37000 --steps 1000 \\
       --settle-time 2.5 --settled --pairs 4 --workdir /tmp/lb37k    # a settled bed
 
-With --settled each engine settles the bed once, untimed (LIGGGHTS writes a restart file,
-dem_bench its --bed-cache), and every timed run starts from it with velocities zeroed
-(dem_bench's cache keeps positions only, so its spins are zero too), so the timed steps
-see no rebuilds but the few of a bed settling back; the pairs alternate, LIGGGHTS first.
+With --settled dem_bench settles the bed once, untimed, into its --bed-cache, and both
+engines start every timed run from those positions at rest (dem_crosscheck --bed writes
+them for LIGGGHTS), with no tangential history: the same state, so the timed steps see
+only the few rebuilds of a bed settling back; the pairs alternate, LIGGGHTS first.
 
 The default case takes about half a minute on two quiet cores. The 37,000-particle case
 takes about 15-20 minutes there (mostly the untimed 1 s settle, ~8 min in each engine),
@@ -75,17 +75,6 @@ def our_rate(args, extra):
     return float(m.group(1)), r.stdout
 
 
-def settled_inputs(inp_lines, settle_steps, steps):
-    """From a read_data input: one that settles and writes a restart file, and one that
-    reads it back with velocities zeroed (dem_bench's bed cache zeroes velocities and spins;
-    LIGGGHTS 3.8's `set` has no keyword for the spins) and times `steps` steps."""
-    body = [l for l in inp_lines if not l.startswith("run ") and not l.startswith("thermo")]
-    settle = body + ["thermo 10000", f"run {settle_steps}", "write_restart settled.restart"]
-    setup = [l if l != "read_data data.txt" else "read_restart settled.restart" for l in body]
-    timed = setup + ["velocity all set 0.0 0.0 0.0", f"thermo {steps}", f"run {steps}"]
-    return settle, timed
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--build", default="build/release", help="CMake build directory")
@@ -97,9 +86,9 @@ def main():
     ap.add_argument("--mpirun", default="mpirun")
     ap.add_argument("--workdir", default="/tmp/liggghts_bench")
     ap.add_argument("--settled", action="store_true",
-                    help="time both engines on a settled bed: each settles once (LIGGGHTS to a "
-                         "restart file, ours to dem_bench's --bed-cache, both in --workdir), then "
-                         "--pairs timed runs of each, alternating")
+                    help="time both engines on one settled bed: dem_bench settles it once and keeps "
+                         "it in --workdir (--bed-cache); both start every timed run from it at rest, "
+                         "--pairs runs of each, alternating")
     ap.add_argument("--pairs", type=int, default=1, help="alternating timed runs (with --settled)")
     ap.add_argument("--dem-bench-arg", action="append", default=[],
                     help="an extra argument for dem_bench (repeatable), e.g. --dem-bench-arg=--kernel=scalar")
@@ -112,15 +101,21 @@ def main():
     N, S = args.particles, args.steps
     settle_steps = int(args.settle_time / DT)  # as dem_bench: static_cast<long>(t / dt)
 
-    # the same initial state as dem_bench (lattice_pour, side 0.1 m, seed 1)
+    # the same initial state as dem_bench (lattice_pour, side 0.1 m, seed 1), or the bed it settled
+    extra = list(args.dem_bench_arg)
+    bed = []
+    if args.settled:
+        cache = os.path.join(args.workdir, f"ours_{N}_{args.settle_time}.h5")
+        extra += ["--bed-cache", cache]
+        our_rate(args, extra)  # settles and caches the bed the first time
+        bed = ["--bed", cache]
     scene = os.path.join(args.workdir, "scene.txt")
     subprocess.run(["nice", crosscheck, "--scene", "pour", "--particles", str(N), "--side", "0.1",
                     "--seed", "1", "--settle-time", repr(args.settle_time), "--describe",
-                    scene], check=True)
+                    scene] + bed, check=True)
     desc = xc.parse_description(scene)
-    inp = xc.write_liggghts_input(desc, args.workdir, runs=[settle_steps, S],  # our skin
-                                  dump=False, processors="* * 1")
-    extra = list(args.dem_bench_arg)
+    runs = [S] if args.settled else [settle_steps, S]
+    inp = xc.write_liggghts_input(desc, args.workdir, runs=runs, dump=False, processors="* * 1")  # our skin
     if not args.settled:
         print(f"LIGGGHTS: {N} spheres, settle {settle_steps} steps (untimed), then {S} timed steps, "
               f"{args.procs} MPI ranks", flush=True)
@@ -128,19 +123,9 @@ def main():
         print(f"LIGGGHTS: timed run {S} steps in {loop_time:.3f} s with {atoms} atoms")
         pairs = [(lig, our_rate(args, extra))]
     else:
-        settle, timed = settled_inputs(open(inp).read().splitlines(), settle_steps, S)
-        timed_inp = os.path.join(args.workdir, "in.timed")
-        open(timed_inp, "w").write("\n".join(timed) + "\n")
-        if not os.path.exists(os.path.join(args.workdir, "settled.restart")):
-            settle_inp = os.path.join(args.workdir, "in.settle")
-            open(settle_inp, "w").write("\n".join(settle) + "\n")
-            print(f"LIGGGHTS: settling {N} spheres for {settle_steps} steps (untimed)", flush=True)
-            liggghts_rate(args, args.workdir, settle_inp, settle_steps)
-        extra += ["--bed-cache", os.path.join(args.workdir, f"ours_{N}_{args.settle_time}.h5")]
-        our_rate(args, extra)  # settles and caches our bed the first time
         pairs = []
         for k in range(args.pairs):
-            lig, loop_time, atoms = liggghts_rate(args, args.workdir, timed_inp, S)
+            lig, loop_time, atoms = liggghts_rate(args, args.workdir, inp, S)
             ours = our_rate(args, extra)
             print(f"pair {k + 1}: LIGGGHTS {lig:.4g} ({atoms} atoms, {S} steps in {loop_time:.3f} s), "
                   f"ours {ours[0]:.4g}, ratio {ours[0] / lig:.3g}", flush=True)

@@ -30,6 +30,7 @@
 #include <string>
 
 #include "dem/world.hpp"
+#include "terra/bed_file.hpp"
 #include "terra/lattice_pour.hpp"
 #include "terra/paper_material.hpp"
 
@@ -263,6 +264,9 @@ int main(int argc, char** argv) {
   app.add_option("--side", side, "pour: periodic box side, m");
   app.add_option("--settle-time", settle_time, "pour: simulated seconds");
   app.add_option("--seed", seed, "pour: random seed");
+  std::string bed_path;
+  app.add_option("--bed", bed_path,
+                 "pour: start from these spheres instead (a dem_bench --bed-cache file: a settled bed, at rest)");
   CLI11_PARSE(app, argc, argv);
 
   SceneRun run;
@@ -271,6 +275,7 @@ int main(int argc, char** argv) {
   else if (scene_name == "wall") run = wall();
   else if (scene_name == "recontact") run = recontact();
   else run = pour(particles, side, settle_time, seed);
+  if (!bed_path.empty()) run.desc.spheres = terra::load_bed(bed_path).bed.spheres;
   ov.apply(run.desc);
   if (steps >= 0) run.steps = steps;
   if (every > 0) run.every = every;
