@@ -1,3 +1,11 @@
+# wheelsoil_common: what every layer shares and nothing depends on: the one error
+# type (header-only, so dem uses it without linking), checksums, atomic files.
+add_library(wheelsoil_common STATIC
+  common/atomic_file.cpp
+)
+target_include_directories(wheelsoil_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(wheelsoil_common PRIVATE wheelsoil_options)
+
 # dem: the DEM core. Knows nothing of YAML, SQLite or processes.
 add_library(dem STATIC
   dem/material.cpp
@@ -31,10 +39,11 @@ target_link_libraries(terra PUBLIC dem dem_io PRIVATE wheelsoil_options)
 # dem_io: HDF5 files (beds, checkpoints, time series, snapshots).
 add_library(dem_io STATIC
   io/hdf5_file.cpp
+  io/sealed_file.cpp
 )
 target_include_directories(dem_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(dem_io SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
-target_link_libraries(dem_io PUBLIC ${HDF5_C_LIBRARIES} PRIVATE wheelsoil_options)
+target_link_libraries(dem_io PUBLIC ${HDF5_C_LIBRARIES} wheelsoil_common PRIVATE wheelsoil_options)
 target_compile_definitions(dem_io PUBLIC ${HDF5_C_DEFINITIONS})
 
 add_subdirectory(bench)

@@ -60,14 +60,16 @@ int main(int argc, char** argv) {
   const std::string key_text = fmt::format("dem_bench particles={} seed={} settle={} dt={}\n", particles,
                                            seed, settle_time, dt);
   bool cached = false;
-  if (!bed_cache.empty() && std::ifstream(bed_cache).good()) {
-    const terra::LoadedBed loaded = terra::load_bed(bed_cache);
-    if (loaded.key_text == key_text) {
-      desc.spheres = loaded.bed.spheres;
-      world = std::make_unique<dem::World>(desc, threads);
-      cached = true;
+  if (!bed_cache.empty() && std::ifstream(bed_cache).good()) try {
+      const terra::LoadedBed loaded = terra::load_bed(bed_cache);
+      if (loaded.key_text == key_text) {
+        desc.spheres = loaded.bed.spheres;
+        world = std::make_unique<dem::World>(desc, threads);
+        cached = true;
+      }
+    } catch (const wheelsoil::IntegrityError& e) {  // e.g. a cache from before sealed beds: settle again
+      fmt::print(stderr, "dem_bench: bed cache refused, settling again: {}\n", e.what());
     }
-  }
   const auto settle_steps = static_cast<long>(settle_time / dt);
   const double settle_start = omp_get_wtime();
   if (!cached) {

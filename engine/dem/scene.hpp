@@ -6,15 +6,16 @@
 #include <string>
 #include <vector>
 
+#include "common/error.hpp"
 #include "dem/scene_desc.hpp"
 #include "dem/state.hpp"
 
 namespace dem {
 
 // A description that cannot be simulated (recoverable: the caller reports it).
-class SceneError : public std::runtime_error {
+class SceneError : public wheelsoil::BadPhysicsError {
  public:
-  using std::runtime_error::runtime_error;
+  using wheelsoil::BadPhysicsError::BadPhysicsError;
 };
 
 // Effects the contact kernel and step loop need for this scene.

@@ -1,4 +1,5 @@
 #include "io/hdf5_file.hpp"
+#include "io/sealed_file.hpp"
 
 #include <hdf5.h>
 
@@ -165,7 +166,9 @@ Hid open_file(const std::filesystem::path& path, unsigned flags, const char* wha
   silence_hdf5_error_printing();
   const Where at{path.string(), ""};
   if (flags == H5F_ACC_TRUNC) {
-    return at.checked(H5Fcreate(at.file.c_str(), flags, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, what);
+    const Hid fcpl = at.checked(H5Pcreate(H5P_FILE_CREATE), H5Pclose, "cannot create plist");
+    at.check(H5Pset_userblock(fcpl.get(), kSealBytes), "cannot reserve the seal block");
+    return at.checked(H5Fcreate(at.file.c_str(), flags, fcpl.get(), H5P_DEFAULT), H5Fclose, what);
   }
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) at.fail(concat(what, ": no such file"));

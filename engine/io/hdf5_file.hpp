@@ -14,11 +14,14 @@
 #include <utility>
 #include <vector>
 
+#include "common/error.hpp"
+
 namespace dem::io {
 
-class Hdf5Error : public std::runtime_error {
+// An HDF5 failure (I/O): the file cannot be created, opened, read or written as asked.
+class Hdf5Error : public wheelsoil::Error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit Hdf5Error(const std::string& what) : wheelsoil::Error(wheelsoil::ErrorCategory::kIo, what) {}
 };
 
 // The element types a dataset may hold. Mapped to HDF5 native types in one
@@ -140,7 +143,8 @@ class AppendableDataset {
 
 class Hdf5File {
  public:
-  static Hdf5File create(const std::filesystem::path& path);  // truncates an existing file
+  // Truncates an existing file. Reserves the seal block (io/sealed_file.hpp) at its start.
+  static Hdf5File create(const std::filesystem::path& path);
   static Hdf5File open_read(const std::filesystem::path& path);
   static Hdf5File open_rw(const std::filesystem::path& path);
 

@@ -4,24 +4,21 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/atomic_file.hpp"
+#include "common/checksum.hpp"
+#include "common/error.hpp"
 #include "dem/version.hpp"
 #include "io/hdf5_file.hpp"
+#include "io/sealed_file.hpp"
 
 namespace terra {
 
 namespace {
 
-std::uint64_t fnv1a(const void* data, std::size_t n, std::uint64_t h = 1469598103934665603ULL) {
-  const auto* c = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < n; ++i) h = (h ^ c[i]) * 1099511628211ULL;
-  return h;
-}
-
-std::string hex(std::uint64_t v) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
-  return buf;
-}
+using wheelsoil::fnv1a64;
+std::string hex(std::uint64_t v) { return wheelsoil::hex16(v); }
+constexpr std::string_view kSealKind = "bed";
+LoadedBed read_bed(const std::string& path, const std::string& sealed_key);
 
 std::string exact(double v) { return exact_text(v); }
 
@@ -36,7 +33,7 @@ void settle_fields(std::ostringstream& os, const std::string& stage, const Settl
 
 }  // namespace
 
-std::string key_hash(std::string_view text) { return hex(fnv1a(text.data(), text.size())); }
+std::string key_hash(std::string_view text) { return hex(fnv1a64(text.data(), text.size())); }
 
 // %.17g round-trips a double exactly
 std::string exact_text(double v) {
@@ -76,11 +73,11 @@ std::string bed_key(const BlockParams& block, const BedParams& bed) {
 std::uint64_t bed_content_hash(const SoilBed& bed) {
   std::uint64_t h = 1469598103934665603ULL;
   for (const auto& s : bed.spheres) {
-    h = fnv1a(s.position.data(), 3 * sizeof(double), h);
-    h = fnv1a(&s.radius, sizeof(double), h);
+    h = fnv1a64(s.position.data(), 3 * sizeof(double), h);
+    h = fnv1a64(&s.radius, sizeof(double), h);
     const unsigned char frozen = s.frozen ? 1 : 0;
-    h = fnv1a(&frozen, 1, h);
-    h = fnv1a(&s.material, sizeof(int), h);
+    h = fnv1a64(&frozen, 1, h);
+    h = fnv1a64(&s.material, sizeof(int), h);
   }
   return h;
 }
@@ -97,10 +94,10 @@ void save_bed(const std::string& path, const SoilBed& bed, const std::string& ke
     frozen[i] = s.frozen ? 1 : 0;
     material[i] = s.material;
   }
-  // write to a temporary name and rename: a crash never leaves a half bed under the real name
-  const std::string partial = path + ".partial";
+  // a crash never leaves a half bed under the real name; the seal covers every byte
+  wheelsoil::AtomicFile out(path);
   {
-    auto file = dem::io::Hdf5File::create(partial);
+    auto file = dem::io::Hdf5File::create(out.temp_path());
     file.write_matrix("/spheres/position", position, n, 3);
     file.write("/spheres/radius", radius);
     file.write("/spheres/frozen", frozen);
@@ -128,11 +125,24 @@ void save_bed(const std::string& path, const SoilBed& bed, const std::string& ke
     file.write_attribute("/", "coordination", f.coordination);
     file.write_attribute("/", "build_seconds", f.build_seconds);
   }
-  if (std::rename(partial.c_str(), path.c_str()) != 0)
-    throw std::runtime_error("could not rename " + partial + " to " + path);
+  dem::io::seal_file(out.temp_path(), kSealKind, key_hash(key_text));
+  out.commit();
 }
 
-LoadedBed load_bed(const std::string& path) {
+LoadedBed load_bed(const std::string& path, const std::string& expected_key) {
+  const dem::io::Seal seal = dem::io::verify_seal(path, kSealKind);
+  if (!expected_key.empty() && seal.identity != expected_key)
+    throw wheelsoil::IntegrityError(path + ": holds bed " + seal.identity + ", not bed " + expected_key);
+  try {
+    return read_bed(path, seal.identity);
+  } catch (const dem::io::Hdf5Error& e) {  // sealed but unreadable: written by a broken build
+    throw wheelsoil::IntegrityError(std::string(e.what()) + " (a sealed bed that HDF5 cannot read)");
+  }
+}
+
+namespace {
+
+LoadedBed read_bed(const std::string& path, const std::string& sealed_key) {
   auto file = dem::io::Hdf5File::open_read(path);
   LoadedBed out;
   SoilBed& bed = out.bed;
@@ -142,7 +152,7 @@ LoadedBed load_bed(const std::string& path) {
   const auto material = file.read<std::int32_t>("/spheres/material");
   const std::size_t n = radius.size();
   if (position.rows != n || position.cols != 3 || frozen.size() != n || material.size() != n)
-    throw std::runtime_error(path + ": the sphere datasets have inconsistent sizes");
+    throw wheelsoil::IntegrityError(path + ": the sphere datasets have inconsistent sizes");
   bed.spheres.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     auto& s = bed.spheres[i];
@@ -174,9 +184,14 @@ LoadedBed load_bed(const std::string& path) {
   out.key = file.read_attribute<std::string>("/", "bed_key");
   const std::string stored = file.read_attribute<std::string>("/", "content_hash");
   if (stored != hex(bed_content_hash(bed)))
-    throw std::runtime_error(path + ": content hash " + hex(bed_content_hash(bed)) +
-                             " does not match the stored " + stored + " (corrupt or edited file)");
+    throw wheelsoil::IntegrityError(path + ": content hash " + hex(bed_content_hash(bed)) +
+                                    " does not match the stored " + stored + " (corrupt or edited file)");
+  if (out.key != sealed_key || key_hash(out.key_text) != out.key)
+    throw wheelsoil::IntegrityError(path + ": its key attributes (" + out.key + ") disagree with its seal (" +
+                                    sealed_key + ")");
   return out;
 }
+
+}  // namespace
 
 }  // namespace terra

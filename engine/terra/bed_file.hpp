@@ -23,7 +23,7 @@ std::string bed_key(const BlockParams& block, const BedParams& bed);  // 16 hex 
 std::string key_hash(std::string_view text);
 std::string exact_text(double v);
 
-// FNV-1a 64 of the spheres' bytes: loading checks the file against it.
+// FNV-1a 64 of the spheres' bytes, an attribute of the file (the seal covers all of it).
 std::uint64_t bed_content_hash(const SoilBed& bed);
 
 void save_bed(const std::string& path, const SoilBed& bed, const std::string& key_text);
@@ -33,8 +33,10 @@ struct LoadedBed {
   std::string key_text;
   std::string key;
 };
-// Throws dem::io::Hdf5Error for an unreadable file, std::runtime_error when the
-// content does not match its stored hash.
-LoadedBed load_bed(const std::string& path);
+// The file is sealed (io/sealed_file.hpp: every byte under one checksum, with the bed
+// key) and verified before HDF5 reads it. Throws wheelsoil::IntegrityError naming the
+// file for a missing, truncated, damaged or edited file, one from before sealed beds
+// (they are rebuilt, not migrated), or one of another bed than `expected_key` (when given).
+LoadedBed load_bed(const std::string& path, const std::string& expected_key = "");
 
 }  // namespace terra

@@ -1,15 +1,14 @@
 #include "terra/checkpoint_file.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <utility>
 
+#include "common/atomic_file.hpp"
 #include "dem/version.hpp"
 #include "io/hdf5_file.hpp"
+#include "io/sealed_file.hpp"
 
 namespace terra {
 
@@ -20,6 +19,7 @@ using dem::io::Hdf5File;
 // 2: what each sphere does as one motion code per particle, and the histories from the
 // State (1 listed retired and sleeping spheres instead; it is refused, naming both)
 constexpr const char* kFormat = "wheelsoil dem checkpoint 2";
+constexpr std::string_view kSealKind = "checkpoint";
 
 using ParticleVectors = std::vector<dem::Vec3> dem::State::*;
 const std::pair<const char*, ParticleVectors> kParticleVectors[] = {
@@ -84,14 +84,6 @@ void write_pairs(Hdf5File& f, const std::string& group, const dem::CheckpointPai
   write_vectors(f, group + "/shear", history);
 }
 
-// Makes what is on disk under `path` durable before the rename publishes it.
-void sync_to_disk(const std::filesystem::path& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY);
-  if (fd < 0) return;  // the rename still publishes a complete file; only power loss could hurt
-  ::fsync(fd);
-  ::close(fd);
-}
-
 // Reading, with every size checked against what the file says elsewhere.
 class Reader {
  public:
@@ -154,9 +146,9 @@ void write_checkpoint(const std::filesystem::path& path, const dem::Checkpoint& 
     if (!valid_name(name))
       throw std::invalid_argument("checkpoint extra '" + name + "': names are letters, digits and '_'");
   const dem::State& st = c.state;
-  const std::filesystem::path partial = path.string() + ".partial";
+  wheelsoil::AtomicFile out(path);
   {
-    Hdf5File f = Hdf5File::create(partial);
+    Hdf5File f = Hdf5File::create(out.temp_path());
     for (const auto& [name, field] : kParticleVectors) write_vectors(f, std::string("/particles/") + name, st.*field);
     std::vector<std::uint8_t> motion(st.motion.size());
     std::transform(st.motion.begin(), st.motion.end(), motion.begin(),
@@ -210,11 +202,34 @@ void write_checkpoint(const std::filesystem::path& path, const dem::Checkpoint& 
     f.write_attribute("/", "worst_i", c.contacts.worst_i);
     f.write_attribute("/", "worst_j", c.contacts.worst_j);
   }
-  sync_to_disk(partial);
-  std::filesystem::rename(partial, path);  // atomic within a file system
+  dem::io::seal_file(out.temp_path(), kSealKind, fingerprint);
+  out.commit();
 }
 
+namespace {
+LoadedCheckpoint read_verified(const std::filesystem::path& path, const std::string& fingerprint);
+}  // namespace
+
 LoadedCheckpoint read_checkpoint(const std::filesystem::path& path, const std::string& fingerprint) {
+  dem::io::Seal seal;
+  try {
+    seal = dem::io::verify_seal(path, kSealKind);
+  } catch (const wheelsoil::IntegrityError& e) {
+    throw CheckpointError(std::string(e.what()) + " (not resumed)");
+  }
+  if (seal.identity != fingerprint)
+    throw CheckpointError(path.string() + ": checkpoint of another run: its fingerprint is '" + seal.identity +
+                          "', this run's is '" + fingerprint + "'");
+  try {
+    return read_verified(path, fingerprint);
+  } catch (const dem::io::Hdf5Error& e) {  // sealed, yet HDF5 cannot read it: a broken writer
+    throw CheckpointError(std::string(e.what()) + " (a sealed checkpoint that HDF5 cannot read; not resumed)");
+  }
+}
+
+namespace {
+
+LoadedCheckpoint read_verified(const std::filesystem::path& path, const std::string& fingerprint) {
   const Reader in(path);
   const Hdf5File& f = in.file();
   if (!f.has_attribute("/", "format")) in.fail("no format attribute '" + std::string(kFormat) + "'");
@@ -294,5 +309,7 @@ LoadedCheckpoint read_checkpoint(const std::filesystem::path& path, const std::s
     for (const std::string& name : f.children("/extras")) out.extras[name] = f.read<double>("/extras/" + name);
   return out;
 }
+
+}  // namespace
 
 }  // namespace terra

@@ -12,22 +12,27 @@
 //   attributes on /: fingerprint, format, engine_version, sphere_count, time, step,
 //   list_builds, contacts, worst_overlap_ratio, worst_i, worst_j
 //
-// Written to "<path>.partial", synced to disk, then renamed over <path>: a process
-// killed mid-write leaves the previous checkpoint (or none), never half of one.
+// Written through wheelsoil::AtomicFile (a temporary, fsync, rename): a process killed
+// mid-write leaves the previous checkpoint (or none), never half of one. The file is
+// sealed (io/sealed_file.hpp) with its fingerprint: every byte, attributes included,
+// is checked before a resume, so an edited or damaged checkpoint is refused, never
+// resumed. Checkpoints from before seals are refused the same way (the run restarts).
 #include <filesystem>
 #include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "common/error.hpp"
 #include "dem/checkpoint.hpp"
 
 namespace terra {
 
-// A checkpoint that cannot serve: another run's fingerprint, or not a checkpoint.
-class CheckpointError : public std::runtime_error {
+// A checkpoint that cannot serve: another run's fingerprint, not a checkpoint, or a
+// damaged, truncated, edited or unreadable file.
+class CheckpointError : public wheelsoil::IntegrityError {
  public:
-  using std::runtime_error::runtime_error;
+  using wheelsoil::IntegrityError::IntegrityError;
 };
 
 // The caller's own state, by name (letters, digits and '_'): series so far,
@@ -44,9 +49,10 @@ struct LoadedCheckpoint {
   dem::Checkpoint world;
   CheckpointExtras extras;
 };
-// Throws CheckpointError naming the file and both fingerprints when the file's is not
-// `fingerprint`, or when it is not a checkpoint (inconsistent sizes); dem::io::Hdf5Error
-// when it cannot be read. Whether it fits a scene is dem::World::load_checkpoint's check.
+// Throws CheckpointError naming the file: both fingerprints when the file's is not
+// `fingerprint`; what is wrong when it is missing, unsealed, damaged, unreadable or
+// not a checkpoint (inconsistent sizes). Whether it fits a scene is
+// dem::World::load_checkpoint's check.
 LoadedCheckpoint read_checkpoint(const std::filesystem::path& path, const std::string& fingerprint);
 
 }  // namespace terra

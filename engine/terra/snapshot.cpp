@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "common/atomic_file.hpp"
 #include "dem/sleeping.hpp"
 #include "io/hdf5_file.hpp"
 
@@ -47,6 +48,9 @@ std::vector<double> flattened(const std::vector<dem::Vec3>& vectors) {
   return out;
 }
 
+void write_snapshot_content(const std::filesystem::path& path, const dem::Scene& scene, const dem::State& state,
+                            double time, const SnapshotOptions& options, std::size_t n);
+
 // Writes the particle and body data of one snapshot; returns the particle count.
 std::size_t write_snapshot_h5(const std::filesystem::path& path, const dem::Scene& scene,
                               const dem::State& state, double time,
@@ -58,6 +62,15 @@ std::size_t write_snapshot_h5(const std::filesystem::path& path, const dem::Scen
                              std::to_string(n) + " positions and " +
                              std::to_string(state.velocity.size()) + " velocities");
   }
+  // a reader (ParaView following the index) never sees half a snapshot
+  wheelsoil::AtomicFile out(path);
+  write_snapshot_content(out.temp_path(), scene, state, time, options, n);
+  out.commit();
+  return n;
+}
+
+void write_snapshot_content(const std::filesystem::path& path, const dem::Scene& scene, const dem::State& state,
+                            double time, const SnapshotOptions& options, std::size_t n) {
   std::vector<std::int32_t> kind(n);
   std::vector<double> speed(n), elevation(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -66,7 +79,6 @@ std::size_t write_snapshot_h5(const std::filesystem::path& path, const dem::Scen
     elevation[i] = state.position[i].z();
   }
   const dem::io::Compression compression{options.deflate_level, 0};
-
   dem::io::Hdf5File file = dem::io::Hdf5File::create(path);
   file.write_matrix("particles/position", flattened(state.position), n, 3, compression);
   file.write("particles/radius", scene.radius, compression);
@@ -105,7 +117,6 @@ std::size_t write_snapshot_h5(const std::filesystem::path& path, const dem::Scen
   file.write_attribute("/", "particles", static_cast<std::int64_t>(n));
   file.write_attribute("/", "spheres", scene.sphere_count);
   file.write_attribute("/", "bodies", static_cast<std::int64_t>(bodies));
-  return n;
 }
 
 std::string data_item(const std::string& h5_ref, const std::string& dataset,
@@ -155,17 +166,8 @@ std::string xdmf_document(const std::string& grids) {
          grids + "  </Domain>\n</Xdmf>\n";
 }
 
-// Through a temporary file and a rename, so a reader never sees half an index.
-void write_text_atomically(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path temporary = path.string() + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.close();
-    if (!out) throw std::runtime_error("cannot write " + temporary.string());
-  }
-  std::filesystem::rename(temporary, path);
-}
+// a reader never sees half an index
+using wheelsoil::write_file_atomically;
 
 // How the XDMF at xdmf_path names h5_path: relative to its folder when possible.
 std::string reference_from(const std::filesystem::path& xdmf_path,
@@ -185,7 +187,7 @@ void write_snapshot(const std::string& h5_path, const std::string& xdmf_path,
   const std::size_t n = write_snapshot_h5(h5_path, scene, state, time, options);
   const std::string grid = uniform_grid("    ", "particles", reference_from(xdmf_path, h5_path),
                                         time, n, options.velocity_vectors);
-  write_text_atomically(xdmf_path, xdmf_document(grid));
+  write_file_atomically(xdmf_path, xdmf_document(grid));
 }
 
 SnapshotSeries::SnapshotSeries(std::filesystem::path directory, std::string stem,
@@ -248,7 +250,7 @@ void SnapshotSeries::write_index() const {
                           e.particles, options_.velocity_vectors);
   }
   grids += "    </Grid>\n";
-  write_text_atomically(index_path_, xdmf_document(grids));
+  write_file_atomically(index_path_, xdmf_document(grids));
 }
 
 }  // namespace terra

@@ -1,5 +1,8 @@
 #include "terra/time_series.hpp"
 
+#include "common/error.hpp"
+#include "io/sealed_file.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -43,6 +46,8 @@ std::size_t find_column(const Columns& columns, std::string_view name, std::stri
   throw std::invalid_argument(std::string(where) + ": no column '" + std::string(name) +
                               "' (columns: " + names + ")");
 }
+
+constexpr std::string_view kSealKind = "series";
 
 dem::io::Hdf5File open_for_writing(const std::filesystem::path& path, bool truncate) {
   if (truncate || !std::filesystem::exists(path)) return dem::io::Hdf5File::create(path);
@@ -141,6 +146,7 @@ void TimeSeriesWriter::close() {
   flush();
   datasets_.clear();  // datasets before the file: HDF5 keeps a file open while objects are
   file_.reset();
+  if (options_.truncate && !options_.identity.empty()) dem::io::seal_file(path_, kSealKind, options_.identity);
 }
 
 std::size_t TimeSeriesWriter::column_index(std::string_view name) const {
@@ -151,7 +157,13 @@ std::size_t TimeSeries::column_index(std::string_view name) const {
   return find_column(columns, name, "TimeSeries");
 }
 
-TimeSeries read_time_series(const std::filesystem::path& path, std::string_view group) {
+TimeSeries read_time_series(const std::filesystem::path& path, std::string_view group, const std::string& identity) {
+  if (!identity.empty() || dem::io::is_sealed(path)) {
+    const dem::io::Seal seal = dem::io::verify_seal(path, kSealKind);
+    if (!identity.empty() && seal.identity != identity)
+      throw wheelsoil::IntegrityError(path.string() + ": the series of run " + seal.identity + ", not of run " +
+                                      identity);
+  }
   const dem::io::Hdf5File file = dem::io::Hdf5File::open_read(path);
   const std::string names = file.read_attribute<std::string>(group, "columns");
   TimeSeries series;

@@ -37,6 +37,9 @@ struct TimeSeriesOptions {
   std::string time_column = "time";  // the column due() and append() read the time from
   std::size_t flush_rows = 1000;  // rows buffered between writes to the file
   bool truncate = true;           // false: add the group to an existing file (created if absent)
+  // Non-empty (with truncate): close() seals the file (io/sealed_file.hpp) under this
+  // identity (the run id), and only a sealed series reads back as complete.
+  std::string identity;
 };
 
 class TimeSeriesWriter {
@@ -97,8 +100,12 @@ struct TimeSeries {
   }
 };
 
-// Reads what a TimeSeriesWriter wrote (flushed rows only). Throws dem::io::Hdf5Error.
-TimeSeries read_time_series(const std::filesystem::path& path,
-                            std::string_view group = "/series");
+// Reads what a TimeSeriesWriter wrote (flushed rows only). A sealed file is verified
+// first (whole-file checksum; `identity`, when given, must be its seal's): a damaged,
+// truncated or foreign series throws wheelsoil::IntegrityError naming it. An unsealed
+// file (a series still being written, or one whose writer set no identity) is read
+// only when `identity` is empty. Throws dem::io::Hdf5Error for what HDF5 cannot read.
+TimeSeries read_time_series(const std::filesystem::path& path, std::string_view group = "/series",
+                            const std::string& identity = "");
 
 }  // namespace terra

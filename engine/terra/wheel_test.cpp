@@ -238,7 +238,7 @@ WheelTestResult run_wheel_test(const SoilBed& bed, const WheelSpec& wheel, const
 
   std::optional<TimeSeriesWriter> writer;
   if (out.series) {
-    writer.emplace(*out.series, columns());
+    writer.emplace(*out.series, columns(), TimeSeriesOptions{.identity = out.series_identity});
     std::vector<double> row(series.size());
     for (size_t k = 0; k < series[0].size(); ++k) {  // the samples before a resume
       for (size_t c = 0; c < series.size(); ++c) row[c] = series[c][k];

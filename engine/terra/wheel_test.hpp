@@ -88,6 +88,7 @@ struct WheelTestParams {
 
 struct WheelTestOutputs {
   std::optional<std::filesystem::path> series;  // HDF5 time series of every quantity
+  std::string series_identity;  // the run id the series is sealed under (none: left unsealed)
   std::optional<std::filesystem::path> snapshot_dir;
   double snapshot_interval = 0.5;  // s
   std::function<void(double sim_time, double total_time)> progress;

@@ -78,7 +78,8 @@ TEST_CASE("a write cut short leaves the previous checkpoint whole", "[terra][che
   terra::write_checkpoint(path, world.save_checkpoint(), "f");
   REQUIRE(world.run(10).ok());
   // what a process killed while writing leaves: a torn temporary beside the real file
-  const std::string partial = path.string() + ".partial";
+  // (named after its writer's pid, here one that no process can have: above pid_max)
+  const std::string partial = path.string() + ".partial.4194999";
   std::ofstream(partial, std::ios::binary) << "\x89HDF\r\n torn";
   CHECK(terra::read_checkpoint(path, "f").world.state.step == 0);
   terra::write_checkpoint(path, world.save_checkpoint(), "f");  // and the next write replaces it

@@ -130,5 +130,5 @@ TEST_CASE("a bed saved to HDF5 loads back exactly, key and hash included", "[ter
     auto file = dem::io::Hdf5File::open_rw(path);
     file.write_attribute("/", "content_hash", "0000000000000000");
   }
-  CHECK_THROWS_WITH(terra::load_bed(path), Contains("does not match"));
+  CHECK_THROWS_WITH(terra::load_bed(path), Contains("damaged or edited") && Contains(path));
 }
