@@ -1,6 +1,8 @@
 # campaign_core: studies, store, runner, reports; the `campaign` executable is a thin main over it.
 add_library(campaign_core STATIC
   cli/app.cpp
+  cli/exit_codes.cpp
+  cli/output_path.cpp
   cli/export_command.cpp
   cli/plan_command.cpp
   cli/plot_command.cpp
@@ -22,8 +24,10 @@ add_library(campaign_core STATIC
   run/coordinator.cpp
   run/outcome.cpp
   run/run_scene.cpp
+  scene/scene_checks.cpp
   scene/scene_file.cpp
   store/campaign_store.cpp
+  store/database_file.cpp
   store/schema.cpp
   store/series_samples.cpp
   store/sqlite_db.cpp

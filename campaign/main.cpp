@@ -3,14 +3,15 @@
 #include <iostream>
 
 #include "cli/app.hpp"
+#include "cli/exit_codes.hpp"
 
 int main(int argc, char** argv) {
   try {
     return campaign::run_cli(argc, argv);
   } catch (const std::exception& e) {
-    std::cerr << "campaign: error: " << e.what() << '\n';
+    return campaign::report_error("", e, std::cerr);
   } catch (...) {
-    std::cerr << "campaign: error: unknown exception\n";
+    std::cerr << "campaign: internal error: unknown exception\n";
   }
-  return 1;
+  return campaign::kExitInternal;
 }

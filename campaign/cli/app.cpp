@@ -1,5 +1,6 @@
 #include "cli/app.hpp"
 #include "cli/commands.hpp"
+#include "cli/exit_codes.hpp"
 
 #include <fmt/format.h>
 
@@ -37,10 +38,16 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e, out, err);  // --help and --version arrive here too, with code 0
+    // --help and --version arrive here too, with code 0; a usage error is bad input
+    return app.exit(e, out, err) == 0 ? kExitOk : kExitBadInput;
   }
   for (const Subcommand& subcommand : subcommands) {
-    if (subcommand.app->parsed()) return subcommand.run();
+    if (!subcommand.app->parsed()) continue;
+    try {
+      return subcommand.run();
+    } catch (const std::exception& e) {  // every error ends here, mapped to its exit code
+      return report_error(subcommand.app->get_name(), e, err);
+    }
   }
   out << app.help();  // nothing to do without a subcommand
   return 0;

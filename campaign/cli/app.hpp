@@ -28,8 +28,8 @@ using SubcommandFactory = Subcommand (*)(CLI::App& parent, const CliStreams& str
 // "campaign 0.1.0 (engine 0.1.0, commit abc123)"
 [[nodiscard]] std::string version_line();
 
-// Parses and runs; returns the process exit code. Usage errors are reported on
-// `err` with a non-zero code; other exceptions propagate to the caller.
+// Parses and runs; returns the process exit code (cli/exit_codes.hpp). Usage errors
+// and every exception a subcommand throws are reported on `err` with their code.
 int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err);
 int run_cli(int argc, char** argv);  // on std::cout / std::cerr
 

@@ -9,12 +9,18 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <sstream>
 
 #include "cli/app.hpp"
 #include "cli/commands.hpp"
+#include "cli/exit_codes.hpp"
+#include "cli/output_path.hpp"
+#include "common/atomic_file.hpp"
+#include "common/error.hpp"
 #include "report/accuracy_cost.hpp"
 #include "report/table.hpp"
 #include "store/campaign_store.hpp"
+#include "store/database_file.hpp"
 #include "terra/time_series.hpp"
 
 namespace campaign {
@@ -22,7 +28,7 @@ namespace campaign {
 namespace {
 
 struct ExportOptions {
-  std::string study, preset, table, format = "md", db = kDefaultDatabase, out;
+  std::string study, preset, table, format = "md", db = kDefaultDatabase, out, work_dir = ".campaign";
   double series_interval = 0.1;
 };
 
@@ -133,10 +139,12 @@ void series(SqliteDb& db, const ExportOptions& o, const std::string& study, std:
   q.bind(1, study).bind(2, o.preset);
   Table t{{"run", "time (s)", "torque (N m)", "sinkage (mm)"}, {}};
   for (Statement& row : q.rows()) {
-    const std::string file = row.column_text(1);
-    if (file.empty() || !std::filesystem::exists(file))
-      throw std::runtime_error("run " + row.column_text(0) + " has no time series file (" + file + ")");
-    const terra::TimeSeries s = terra::read_time_series(file);
+    // stored relative to the work dir (older rows: as the worker saw it)
+    const std::filesystem::path file = std::filesystem::path(o.work_dir) / row.column_text(1);
+    if (row.column_is_null(1) || !std::filesystem::exists(file))
+      throw wheelsoil::BadInputError("run " + row.column_text(0) + " has no time series file (" + file.string() +
+                                     "; --work-dir)");
+    const terra::TimeSeries s = terra::read_time_series(file, "/series", row.column_text(0));
     const auto& time = s.column("time");
     const auto& torque = s.column("torque");
     const auto& sinkage = s.column("sinkage");
@@ -169,33 +177,25 @@ void accuracy_cost(SqliteDb& db, const ExportOptions& o, const std::string& stud
 }
 
 int export_table(ExportOptions o, const CliStreams& io) {
-  if (!std::filesystem::exists(o.db)) {
-    fmt::print(io.err, "campaign export: no database {} (pass --db)\n", o.db);
-    return 2;
-  }
   const std::optional<std::string> study = study_name_or_report("export", o.study, o.preset, io.err);
-  if (!study) return 2;
+  if (!study) return kExitBadInput;
   const std::string& name = *study;
-  try {
-    table_format(o.format);
-    SqliteDb db = SqliteDb::open(o.db, OpenMode::ReadOnly);
-    std::ofstream file;
-    if (!o.out.empty()) file.open(o.out);
-    std::ostream& out = o.out.empty() ? io.out : file;
-    if (o.table == "percent-change") percent_change(db, o, name, out);
-    else if (o.table == "spread") spread(db, o, name, out);
-    else if (o.table == "slip-curve") slip_curve(db, o, name, out);
-    else if (o.table == "accuracy-cost") accuracy_cost(db, o, name, out);
-    else series(db, o, name, out);
-    const auto missing = runs_not_done(db, name, o.preset);
-    if (!missing.empty())
-      fmt::print(io.err, "campaign export: {} run(s) of {} preset {} are not done, their cells are '-': {}\n",
-                 missing.size(), name, o.preset, fmt::join(missing, "; "));
-  } catch (const std::exception& e) {
-    fmt::print(io.err, "campaign export: {}\n", e.what());
-    return 2;
-  }
-  return 0;
+  table_format(o.format);
+  SqliteDb db = open_database_for_reading(o.db);
+  if (!o.out.empty()) prepare_output(o.out, OutputKind::kFile, {o.db, o.study});
+  std::ostringstream out;  // written whole at the end, or not at all
+  if (o.table == "percent-change") percent_change(db, o, name, out);
+  else if (o.table == "spread") spread(db, o, name, out);
+  else if (o.table == "slip-curve") slip_curve(db, o, name, out);
+  else if (o.table == "accuracy-cost") accuracy_cost(db, o, name, out);
+  else series(db, o, name, out);
+  if (o.out.empty()) io.out << out.str();
+  else wheelsoil::write_file_atomically(o.out, out.str());
+  const auto missing = runs_not_done(db, name, o.preset);
+  if (!missing.empty())
+    fmt::print(io.err, "campaign export: {} run(s) of {} preset {} are not done, their cells are '-': {}\n",
+               missing.size(), name, o.preset, fmt::join(missing, "; "));
+  return kExitOk;
 }
 
 }  // namespace
@@ -209,7 +209,10 @@ Subcommand add_export_command(CLI::App& parent, const CliStreams& streams) {
   cmd->add_option("--preset", o->preset, "preset (default: the study's default_preset)");
   cmd->add_option("--format", o->format, "md or csv")->check(CLI::IsMember({"md", "csv", "text"}))
       ->capture_default_str();
-  cmd->add_option("--out", o->out, "write to this file instead of standard output");
+  cmd->add_option("--out", o->out, "write to this file instead of standard output (its folders are created; "
+                                   "written whole or not at all)");
+  cmd->add_option("--work-dir", o->work_dir, "folder of the runs' series files (--table series)")
+      ->capture_default_str();
   cmd->add_option("--series-interval", o->series_interval, "seconds per row of --table series")
       ->capture_default_str();
   add_store_options(*cmd, o->db);

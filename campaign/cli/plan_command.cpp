@@ -14,6 +14,7 @@
 #include "report/table.hpp"
 #include "run/run_scene.hpp"
 #include "store/campaign_store.hpp"
+#include "store/database_file.hpp"
 
 namespace campaign {
 
@@ -48,7 +49,7 @@ struct CostModel {
 CostModel measured_cost_model(const std::string& db_path) {
   CostModel m;
   if (!std::filesystem::exists(db_path)) return m;
-  SqliteDb db = SqliteDb::open(db_path, OpenMode::ReadOnly);
+  SqliteDb db = open_database_for_reading(db_path);
   Statement q = db.prepare(
       "SELECT r.soil_particles, COALESCE(NULLIF(r.cpu_seconds, 0), r.wall_seconds * r.threads) / (r.simulated_time / p.value) "
       "FROM runs r JOIN run_params p ON p.run_id = r.id AND p.name = 'drive.dt' "
@@ -79,7 +80,7 @@ CostModel measured_cost_model(const std::string& db_path) {
 std::map<std::string, std::string> stored_statuses(const std::string& db_path) {
   std::map<std::string, std::string> out;
   if (!std::filesystem::exists(db_path)) return out;
-  SqliteDb db = SqliteDb::open(db_path, OpenMode::ReadOnly);
+  SqliteDb db = open_database_for_reading(db_path);
   Statement q = db.prepare("SELECT id, status FROM runs");
   for (Statement& row : q.rows()) out[row.column_text(0)] = row.column_text(1);
   return out;

@@ -9,6 +9,8 @@
 
 #include "cli/app.hpp"
 #include "cli/commands.hpp"
+#include "cli/exit_codes.hpp"
+#include "cli/output_path.hpp"
 #include "plot/figure.hpp"
 #include "plot/render.hpp"
 #include "store/campaign_store.hpp"
@@ -48,17 +50,19 @@ int plot_figures(PlotOptions o, const CliStreams& io) {
   const std::optional<std::string> study = study_name_or_report("plot", o.study, o.preset, io.err);
   if (!study) return 2;
   if (o.out.empty()) o.out = "figures/" + *study;
-  try {
-    CampaignStore store = CampaignStore::open(o.db);  // brings an older schema up to series_samples
+  {
+    CampaignStore store = CampaignStore::open(o.db);  // refuses a foreign database; brings an older schema up to series_samples
+    prepare_output(o.out, OutputKind::kFolder, {o.db, o.study});
     SqliteDb& db = store.db();
     if (store.statuses(*study, o.preset).empty()) {
       fmt::print(io.err, "campaign plot: study {} preset {} has no runs in {} (campaign run it first)\n", *study,
                  o.preset, o.db);
       return 2;
     }
-    if (const int stored = backfill_series_samples(db, *study, o.preset, o.work_dir); stored > 0)
+    std::vector<std::string> refused;
+    if (const int stored = backfill_series_samples(db, *study, o.preset, o.work_dir, refused); stored > 0)
       fmt::print(io.out, "stored the series samples of {} run(s) from {} in {}\n", stored, o.work_dir, o.db);
-    std::filesystem::create_directories(o.out);
+    for (const std::string& why : refused) fmt::print(io.err, "campaign plot: series refused: {}\n", why);
     plot::PlotContext ctx{db, *study, o.preset, o.out, o.run};
     const plot::RenderOptions render{
         o.gnuplot, fmt::format("campaign plot {} --preset {} --db {} --out {}{}", o.study, o.preset, o.db, o.out,
@@ -69,7 +73,7 @@ int plot_figures(PlotOptions o, const CliStreams& io) {
       if (const std::string why = f.applies(ctx); !why.empty()) {
         if (only) {
           fmt::print(io.err, "campaign plot: {} does not apply to {} preset {}: {}\n", f.name, *study, o.preset, why);
-          return 3;
+          return kExitMissingResults;
         }
         fmt::print(io.out, "skipped {}: {}\n", f.name, why);
         continue;
@@ -83,7 +87,7 @@ int plot_figures(PlotOptions o, const CliStreams& io) {
       } catch (const plot::MissingData& e) {
         if (only) {
           fmt::print(io.err, "campaign plot: cannot draw {}\n", e.what());
-          return 3;
+          return kExitMissingResults;
         }
         fmt::print(io.out, "skipped {}\n", e.what());
       } catch (const std::exception& e) {
@@ -94,13 +98,10 @@ int plot_figures(PlotOptions o, const CliStreams& io) {
     if (failed > 0) return 2;
     if (drawn == 0) {
       fmt::print(io.err, "campaign plot: no figure of {} preset {} has its data\n", *study, o.preset);
-      return 3;
+      return kExitMissingResults;
     }
-  } catch (const std::exception& e) {
-    fmt::print(io.err, "campaign plot: {}\n", e.what());
-    return 2;
   }
-  return 0;
+  return kExitOk;
 }
 
 }  // namespace

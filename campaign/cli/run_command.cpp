@@ -3,8 +3,12 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <fmt/ostream.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <memory>
+
+#include "common/error.hpp"
 
 #include "cli/app.hpp"
 #include "cli/commands.hpp"
@@ -21,9 +25,27 @@ struct RunOptions {
   std::string db = kDefaultDatabase, work_dir = ".campaign";
 };
 
+// The work dir holds beds, runs and the coordinator's lock: a folder this user can
+// write (made when missing), checked before the database is opened.
+void check_work_dir(const std::filesystem::path& work) {
+  std::error_code ec;
+  for (std::filesystem::path walked; const auto& part : work) {
+    walked /= part;
+    if (std::filesystem::exists(walked, ec) && !std::filesystem::is_directory(walked, ec))
+      throw wheelsoil::BadInputError(fmt::format("--work-dir {}: {} is a file, not a folder", work.string(),
+                                                 walked.string()));
+  }
+  std::filesystem::path existing = work;
+  while (!existing.empty() && !std::filesystem::exists(existing, ec)) existing = existing.parent_path();
+  if (::access(existing.empty() ? "." : existing.c_str(), W_OK | X_OK) != 0)
+    throw wheelsoil::BadInputError(fmt::format("--work-dir {}: {} is not writable", work.string(),
+                                               existing.empty() ? "." : existing.string()));
+}
+
 int run(RunOptions& o, const CliStreams& io) {
   const std::optional<Study> study = load_study_or_report("run", o.study, o.preset, io.err);
   if (!study) return 2;
+  check_work_dir(o.work_dir);
   o.campaign.db = o.db;
   o.campaign.work_dir = o.work_dir;
   return run_campaign(*study, o.campaign, io.out, io.err);

@@ -56,6 +56,8 @@ int run_one(const RunOneOptions& o, const CliStreams& io) {
   run.run_dir = std::filesystem::path(o.out_dir) / std::filesystem::path(o.scene).stem();
   run.threads = threads;
   run.fingerprint = run_id(s);
+  run.run_id = run.fingerprint;
+  run.log = [&io](const std::string& line) { fmt::print(io.out, "{}\n", line); };
   run.checkpoint_interval = o.checkpoint_interval;
   double next_report = 0.0;
   run.progress = [&](double t, double total) {

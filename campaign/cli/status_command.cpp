@@ -8,6 +8,7 @@
 #include "cli/app.hpp"
 #include "cli/commands.hpp"
 #include "store/campaign_store.hpp"
+#include "store/database_file.hpp"
 
 namespace campaign {
 
@@ -24,7 +25,7 @@ int status(const StatusOptions& o, const CliStreams& io) {
     fmt::print(io.err, "campaign status: no database {} (pass --db)\n", o.db);
     return 2;
   }
-  SqliteDb db = SqliteDb::open(o.db, OpenMode::ReadOnly);
+  SqliteDb db = open_database_for_reading(o.db);
   std::string name = o.study;
   std::map<std::string, std::vector<std::pair<std::string, std::string>>> runs;  // preset -> (id, label)
   if (std::filesystem::is_regular_file(o.study)) {

@@ -15,6 +15,7 @@
 
 #include "cli/app.hpp"
 #include "cli/commands.hpp"
+#include "common/error.hpp"
 #include "run/outcome.hpp"
 #include "run/run_scene.hpp"
 
@@ -40,6 +41,10 @@ int run_worker(const WorkerOptions& o, const CliStreams& io) {
     io.out.flush();
   };
   const SceneFile s = load_scene_file(o.scene);
+  // the scene file is what the run id promises, or the run is not that run
+  if (!o.id.empty() && run_id(s) != o.id)
+    throw wheelsoil::BadInputError(o.scene + ": its physics give run id " + run_id(s) + ", not " + o.id +
+                                   " (edited after the coordinator wrote it?)");
   // a bed job keeps the default signals: killing it is safe (the bed is written to a
   // temp file and renamed), and it has no checkpoint to write
   if (o.kind == "bed") {
@@ -56,10 +61,14 @@ int run_worker(const WorkerOptions& o, const CliStreams& io) {
   if (lock < 0 || ::flock(lock, LOCK_EX) != 0) throw std::runtime_error("cannot lock " + lock_path);
   const std::filesystem::path outcome_path = std::filesystem::path(o.run_dir) / "outcome.yaml";
   // an earlier worker may have finished this run after its coordinator died: keep that
-  if (std::filesystem::exists(outcome_path) && read_outcome(outcome_path).status == "done") {
-    log("outcome: done (by an earlier worker; kept)");
-    return 0;
-  }
+  if (std::filesystem::exists(outcome_path)) try {
+      if (read_outcome(outcome_path, o.id).status == "done") {
+        log("outcome: done (by an earlier worker; kept)");
+        return 0;
+      }
+    } catch (const wheelsoil::IntegrityError& e) {
+      log(std::string("outcome of an earlier attempt refused: ") + e.what());
+    }
   std::filesystem::remove(outcome_path);
 
   RunOutcome outcome;
@@ -68,6 +77,8 @@ int run_worker(const WorkerOptions& o, const CliStreams& io) {
     RunSceneOptions run;
     run.run_dir = o.run_dir;
     run.threads = o.threads;
+    run.run_id = o.id;
+    run.log = log;
     // bit-identical continuation needs the same thread count (summation order)
     run.fingerprint = o.id + " threads=" + std::to_string(o.threads);
     run.checkpoint_interval = o.checkpoint_interval;
@@ -88,11 +99,12 @@ int run_worker(const WorkerOptions& o, const CliStreams& io) {
       outcome.status = "interrupted";
       outcome.error = "stopped by a signal at t = " + std::to_string(r.simulated_time) + " s (checkpoint written)";
     }
-    if (s.write_series) outcome.series_file = (std::filesystem::path(o.run_dir) / "series.h5").string();
+    if (s.write_series) outcome.series_file = "series.h5";  // beside the outcome: the work dir can move
   } catch (const std::exception& e) {
     outcome.status = "failed";
     outcome.error = e.what();
   }
+  outcome.run_id = o.id;
   outcome.threads = o.threads;
   outcome.cpu_seconds = terra::process_cpu_seconds();  // the whole worker: bed, run and all
   write_outcome(outcome_path, outcome);  // first: the log line below may fail on a dead pipe

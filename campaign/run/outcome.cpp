@@ -4,13 +4,30 @@
 
 #include <cmath>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
+
+#include "common/atomic_file.hpp"
+#include "common/checksum.hpp"
+#include "common/error.hpp"
 
 #include <dem/version.hpp>
 #include <unistd.h>
 #include <wheelsoil/version.hpp>
 
 namespace campaign {
+
+namespace {
+
+constexpr std::string_view kChecksumKey = "checksum: ";
+
+bool looks_like_run_id(const std::string& name) {
+  return name.size() == 16 && name.find_first_not_of("0123456789abcdef") == std::string::npos;
+}
+
+RunOutcome parse_outcome(const std::string& body, const std::filesystem::path& path);
+
+}  // namespace
 
 RunOutcome outcome_of(const terra::WheelTestResult& r, const terra::WheelTestParams& p) {
   RunOutcome o;
@@ -54,6 +71,7 @@ void write_outcome(const std::filesystem::path& path, const RunOutcome& o) {
   YAML::Emitter e;
   e.SetDoublePrecision(17);
   e << YAML::BeginMap;
+  e << YAML::Key << "run_id" << YAML::Value << o.run_id;
   e << YAML::Key << "status" << YAML::Value << o.status;
   e << YAML::Key << "error" << YAML::Value << o.error;
   e << YAML::Key << "effects" << YAML::Value << o.effects;
@@ -85,22 +103,62 @@ void write_outcome(const std::filesystem::path& path, const RunOutcome& o) {
     e << YAML::EndMap;
   }
   e << YAML::EndMap << YAML::EndMap;
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream f(tmp);
-    f << e.c_str() << "\n";
-    if (!f) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  std::filesystem::rename(tmp, path);
+  const std::string body = std::string(e.c_str()) + "\n";
+  wheelsoil::write_file_atomically(path, body + std::string(kChecksumKey) + wheelsoil::hex16(wheelsoil::fnv1a64(body)) + "\n");
 }
 
-RunOutcome read_outcome(const std::filesystem::path& path) {
-  if (!std::filesystem::exists(path)) throw std::runtime_error(path.string() + ": no outcome file");
+namespace {
+
+RunOutcome load_outcome(const std::filesystem::path& path, const std::string& expected_run_id) {
+  const auto refuse = [&path](const std::string& why) { return wheelsoil::IntegrityError(path.string() + ": " + why); };
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw refuse("no outcome file (or it cannot be read)");
+  std::ostringstream text_stream;
+  text_stream << in.rdbuf();
+  const std::string text = text_stream.str();
+  const std::size_t at = text.rfind(kChecksumKey);
+  if (at == std::string::npos || (at > 0 && text[at - 1] != '\n'))
+    throw refuse("no checksum line: damaged, or written before outcomes carried one (the run is run again)");
+  const std::string body = text.substr(0, at);
+  std::string stored = text.substr(at + kChecksumKey.size());
+  while (!stored.empty() && (stored.back() == '\n' || stored.back() == '\r')) stored.pop_back();
+  if (stored != wheelsoil::hex16(wheelsoil::fnv1a64(body)))
+    throw refuse("edited or damaged: its checksum is " + wheelsoil::hex16(wheelsoil::fnv1a64(body)) +
+                 ", its last line says " + stored);
+  RunOutcome o = parse_outcome(body, path);
+  const std::string folder = path.parent_path().filename().string();
+  const std::string expected = !expected_run_id.empty() ? expected_run_id : looks_like_run_id(folder) ? folder : "";
+  if (!expected.empty() && o.run_id != expected)
+    throw refuse("the outcome of run " + o.run_id + ", not of run " + expected + " (copied from another run?)");
+  return o;
+}
+
+}  // namespace
+
+RunOutcome read_outcome(const std::filesystem::path& path, const std::string& expected_run_id) {
   try {
-    const YAML::Node n = YAML::LoadFile(path.string());
+    return load_outcome(path, expected_run_id);
+  } catch (const wheelsoil::IntegrityError& e) {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) throw;
+    const std::filesystem::path aside = wheelsoil::set_aside(path);
+    throw wheelsoil::IntegrityError(std::string(e.what()) + "; moved aside to " + aside.string());
+  }
+}
+
+namespace {
+
+RunOutcome parse_outcome(const std::string& body, const std::filesystem::path& path) {
+  try {
+    const YAML::Node n = YAML::Load(body);
+    if (!n.IsMap()) throw wheelsoil::IntegrityError(path.string() + ": malformed outcome file: not a map");
     RunOutcome o;
+    o.read_from = path;
+    o.run_id = n["run_id"].as<std::string>();
     o.status = n["status"].as<std::string>();
-    o.error = n["error"].as<std::string>("");
+    if (o.status != "done" && o.status != "failed" && o.status != "interrupted")
+      throw wheelsoil::IntegrityError(path.string() + ": status '" + o.status +
+                                      "' is not done, failed or interrupted");    o.error = n["error"].as<std::string>("");
     o.effects = n["effects"].as<std::string>("");
     o.soil_particles = n["soil_particles"].as<int>(0);
     o.wheel_members = n["wheel_members"].as<int>(0);
@@ -124,8 +182,10 @@ RunOutcome read_outcome(const std::filesystem::path& path) {
             st.second.IsNull() ? NAN : st.second.as<double>();
     return o;
   } catch (const YAML::Exception& e) {
-    throw std::runtime_error(path.string() + ": malformed outcome file: " + e.what());
+    throw wheelsoil::IntegrityError(path.string() + ": malformed outcome file: " + e.what());
   }
 }
+
+}  // namespace
 
 }  // namespace campaign

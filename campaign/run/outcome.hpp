@@ -1,7 +1,13 @@
 #pragma once
 // What a worker reports for one run: its status and every window statistic. The
-// worker writes it as a small YAML file (atomically: temp file, then rename) and
-// the coordinator reads it and commits it to the database in one transaction.
+// worker writes it as a small YAML file (wheelsoil::AtomicFile) that names its run
+// and ends with a checksum line over everything above it; the coordinator reads it
+// (verified) and commits it to the database in one transaction.
+//
+//   run_id: 487b54318074a87c
+//   status: done
+//   ...
+//   checksum: 0123456789abcdef      # FNV-1a 64 of every byte before this line
 #include <filesystem>
 #include <map>
 #include <string>
@@ -12,6 +18,7 @@
 namespace campaign {
 
 struct RunOutcome {
+  std::string run_id;  // the run it is the outcome of
   std::string status;  // "done", "failed" or "interrupted"
   std::string error;   // why it failed
   std::string effects;
@@ -24,7 +31,8 @@ struct RunOutcome {
   bool tracking_ok = false;
   std::string tracking_message;
   std::int64_t resumed_from_step = 0;
-  std::string series_file;
+  std::string series_file;  // relative to the run's folder ("series.h5"); empty: none
+  std::filesystem::path read_from;  // the outcome file it was read from (not written)
   // provenance: the worker's own build, host and threads
   std::string engine_version, git_commit, host;
   int threads = 0;
@@ -36,8 +44,15 @@ struct RunOutcome {
 // the controllers did not hold what was asked, interrupted).
 RunOutcome outcome_of(const terra::WheelTestResult& r, const terra::WheelTestParams& p);
 
+// Throws wheelsoil::Error (I/O) when it cannot be written.
 void write_outcome(const std::filesystem::path& path, const RunOutcome& o);
-// Throws std::runtime_error naming the file when it is missing or malformed.
-RunOutcome read_outcome(const std::filesystem::path& path);
+// Throws wheelsoil::IntegrityError naming the file when it is missing, malformed,
+// edited (its checksum fails), of an older format (no run id or checksum: refused,
+// the run is run again), or of another run than `expected_run_id`. Without one, the
+// run is the name of the outcome's folder (<work>/runs/<run id>/outcome.yaml) when that
+// is a run id, so an outcome copied from another run's folder is refused too. A file
+// refused so is first moved aside (wheelsoil::set_aside; the message names both), so
+// it is never read again and the next attempt runs the run afresh.
+RunOutcome read_outcome(const std::filesystem::path& path, const std::string& expected_run_id = "");
 
 }  // namespace campaign

@@ -6,6 +6,8 @@
 
 #include <stdexcept>
 
+#include "common/atomic_file.hpp"
+#include "common/error.hpp"
 #include "terra/bed_file.hpp"
 #include "terra/checkpoint_file.hpp"
 
@@ -43,20 +45,22 @@ terra::SoilBed obtain_bed(const SceneFile& s, const std::filesystem::path& cache
   std::filesystem::create_directories(cache);
   const FileLock lock(path.string() + ".lock");
   if (std::filesystem::exists(path)) {
-    terra::LoadedBed loaded = terra::load_bed(path.string());
-    if (loaded.key != key)
-      throw std::runtime_error(path.string() + " holds bed " + loaded.key + ", not " + key);
-    log("bed " + key + ": from the cache " + path.string());
-    return std::move(loaded.bed);
+    try {
+      terra::LoadedBed loaded = terra::load_bed(path.string(), key);
+      log("bed " + key + ": from the cache " + path.string());
+      return std::move(loaded.bed);
+    } catch (const wheelsoil::IntegrityError& e) {
+      // never used: kept aside for a look, and built again
+      log("bed " + key + ": the cached file is refused: " + e.what() + "; moved aside to " +
+          wheelsoil::set_aside(path).string() + "; building it again");
+    }
   }
   log("bed " + key + ": building (PAPER.md §3: pour, compress at " + std::to_string(s.block.compaction_pressure) +
       " Pa, relax, tile, carve, freeze)");
   const terra::SoilBlock block =
       terra::build_block(s.block, threads, [&log](const std::string& line) { log("  block: " + line); });
   terra::SoilBed bed = terra::tile_and_carve(block, s.bed, s.block.material, threads);
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  terra::save_bed(tmp.string(), bed, terra::bed_key_text(s.block, s.bed));
-  std::filesystem::rename(tmp, path);
+  terra::save_bed(path.string(), bed, terra::bed_key_text(s.block, s.bed));  // atomic and sealed
   return bed;
 }
 
@@ -69,6 +73,7 @@ terra::WheelTestResult run_scene(const SceneFile& s, const terra::SoilBed& bed, 
     outputs.snapshot_dir = o.run_dir / "snapshots";
     outputs.snapshot_interval = s.snapshot_interval;
   }
+  outputs.series_identity = o.run_id;
   if (!o.fingerprint.empty()) {
     // always a path: a stop writes a checkpoint even when periodic ones are off (interval 0)
     outputs.checkpoint = o.run_dir / "checkpoint.h5";
@@ -81,10 +86,12 @@ terra::WheelTestResult run_scene(const SceneFile& s, const terra::SoilBed& bed, 
     return terra::run_wheel_test(bed, wheel, s.drive, o.threads, outputs);
   } catch (const terra::CheckpointError& e) {
     // a checkpoint of another run, thread count or output set-up cannot be continued
-    // bit for bit: start this run afresh instead
+    // bit for bit, and a damaged one never: set it aside and start this run afresh
     if (!outputs.checkpoint || !std::filesystem::exists(*outputs.checkpoint)) throw;
+    const std::filesystem::path aside = wheelsoil::set_aside(*outputs.checkpoint);
+    if (o.log) o.log(std::string("checkpoint refused: ") + e.what() + "; moved aside to " + aside.string() +
+                     "; the run starts again from t = 0");
     if (o.progress) o.progress(0.0, s.drive.rest_time + s.drive.ramp_time + s.drive.hold_time);
-    std::filesystem::remove(*outputs.checkpoint);
     return terra::run_wheel_test(bed, wheel, s.drive, o.threads, outputs);
   }
 }

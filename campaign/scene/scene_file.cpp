@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "dem/material.hpp"
+#include "scene/scene_checks.hpp"
 #include "study/units.hpp"
 #include "terra/bed_file.hpp"
 #include "terra/paper_material.hpp"
@@ -33,18 +34,23 @@ constexpr std::array<std::string_view, 7> kSleepKeys{"enabled",       "still_spe
                                                      "wake_speed",    "check_interval", "settled_start"};
 constexpr std::array<std::string_view, 2> kOutputKeys{"series", "snapshot_interval"};
 
+// Fails at `node` with its key named: "key 'bed.amplitude': must not be negative".
+[[noreturn]] void fail_key(const YamlNode& node, const std::string& why) {
+  node.fail("key '" + node.path() + "': " + why);
+}
+
 terra::Experiment experiment_from(const YamlNode& node) {
   const std::string name = node.as<std::string>();
   if (name == "slip_drive") return terra::Experiment::kSlipDrive;
   if (name == "digging") return terra::Experiment::kDigging;
   if (name == "rough_drive") return terra::Experiment::kRoughDrive;
-  node.fail("unknown experiment '" + name + "' (expected slip_drive, digging or rough_drive)");
+  fail_key(node, "unknown experiment '" + name + "' (expected slip_drive, digging or rough_drive)");
 }
 
 void positive(const YamlNode& parent, std::string_view key, double value) {
   if (value > 0) return;
-  if (const auto child = parent.find(key)) child->fail("must be positive");
-  parent.fail(std::string(key) + " must be positive");
+  const std::string name = parent.path().empty() ? std::string(key) : parent.path() + "." + std::string(key);
+  (parent.find(key) ? *parent.find(key) : parent).fail("key '" + name + "': must be positive");
 }
 
 using terra::exact_text;
@@ -75,7 +81,7 @@ void read_wheel(const YamlNode& wheel, SceneFile& s) {
   } else if (s.wheel_type == "mer") {
     s.wheel = terra::WheelParams::mer(digging ? 11.0 : 8.155);
   } else {
-    wheel.at("type").fail("unknown wheel '" + s.wheel_type + "' (expected ding or mer)");
+    fail_key(wheel.at("type"), "unknown wheel '" + s.wheel_type + "' (expected ding or mer)");
   }
   s.wheel.mass = quantity_or(wheel, "mass", D::kMass, s.wheel.mass);
   s.wheel.member_scale = quantity_or(wheel, "member_scale", D::kNone, 1.0);
@@ -100,10 +106,10 @@ void read_bed(const YamlNode& bed, SceneFile& s) {
   positive(bed, "width", s.bed.width);
   if (!auto_length) positive(bed, "length", s.bed.length);
   positive(bed, "depth", s.bed.depth);
-  if (s.bed.profile.amplitude < 0) bed.at("amplitude").fail("must not be negative");
+  if (s.bed.profile.amplitude < 0) fail_key(bed.at("amplitude"), "must not be negative");
   if (!s.bed.profile.flat() && !(s.bed.profile.wavenumber > 0))
     (bed.has("wavenumber") ? bed.at("wavenumber") : bed)
-        .fail("a rough profile needs a positive wavenumber (rad/m)");
+        .fail("key 'bed.wavenumber': a rough profile needs a positive wavenumber (rad/m)");
   if (s.bed.profile.flat()) s.bed.profile.wavenumber = s.bed.profile.phase = 0.0;  // one flat bed, one id
   // grain_scale s: the paper's 4-8 mm grains times s, in blocks of 0.025 m x s (the
   // material is unchanged: the same G, density and dimensionless contact parameters,
@@ -117,7 +123,9 @@ void read_bed(const YamlNode& bed, SceneFile& s) {
   s.block.min_diameter = quantity_or(bed, "min_diameter", D::kLength, typed(4e-3 * grain_scale));
   s.block.max_diameter = quantity_or(bed, "max_diameter", D::kLength, typed(8e-3 * grain_scale));
   if (!(s.block.min_diameter > 0 && s.block.max_diameter >= s.block.min_diameter))
-    bed.fail("needs 0 < min_diameter <= max_diameter");
+    (bed.has("min_diameter") ? bed.at("min_diameter") : bed)
+        .fail(fmt::format("key 'bed.min_diameter': needs 0 < min_diameter ({:g} m) <= max_diameter ({:g} m)",
+                          s.block.min_diameter, s.block.max_diameter));
   // shear_modulus_scale g: the soil's G (Table 2, 24 MPa) times g, and with it the Hertz
   // coefficients kn, kt of every law, which are linear in G (Table 2), a common DEM economy:
   // softer grains allow a longer step (T_R goes as 1/sqrt(G)) and overlap more. The laws
@@ -129,7 +137,9 @@ void read_bed(const YamlNode& bed, SceneFile& s) {
     law->kn *= s.shear_modulus_scale;
     law->kt *= s.shear_modulus_scale;
   }
-  s.block.seed = static_cast<std::uint64_t>(bed.optional<std::int64_t>("seed", 1));
+  const std::int64_t seed = bed.optional<std::int64_t>("seed", 1);
+  if (seed < 0) bed.at("seed").fail("key 'bed.seed': " + std::to_string(seed) + " is negative");
+  s.block.seed = static_cast<std::uint64_t>(seed);
   s.block.side = quantity_or(bed, "block_side", D::kLength, typed(0.025 * grain_scale));
   positive(bed, "block_side", s.block.side);
   s.block.height = terra::required_block_height(s.bed, s.block.max_diameter) * 1.05;
@@ -149,12 +159,15 @@ void read_drive(const YamlNode& drive, SceneFile& s) {
   d.ramp_time = quantity_or(drive, "ramp", D::kTime, 0.5);
   d.hold_time = quantity_or(drive, "hold", D::kTime, digging ? 10.0 : rough ? 19.0 : 15.0);
   d.window = quantity_or(drive, "window", D::kTime, rough ? d.hold_time : std::min(5.0, d.hold_time));
-  d.min_periods = static_cast<int>(drive.optional<std::int64_t>("min_periods", 2));
+  const std::int64_t min_periods = drive.optional<std::int64_t>("min_periods", 2);
+  if (min_periods < 0 || min_periods > 1000)
+    drive.at("min_periods").fail("key 'drive.min_periods': " + std::to_string(min_periods) + " is outside [0, 1000]");
+  d.min_periods = static_cast<int>(min_periods);
   if (const auto periods = drive.find("periods"); periods && !s.bed.profile.flat()) {
     // derived: a window of N whole profile periods, and the hold that contains it
-    if (!rough) periods->fail("periods applies to a rough_drive only");
+    if (!rough) fail_key(*periods, "periods applies to a rough_drive only");
     const double n = quantity(*periods, D::kNone);
-    if (!(n >= 1)) periods->fail("must be at least 1");
+    if (!(n >= 1)) fail_key(*periods, "must be at least 1");
     d.window = n * s.bed.profile.period() / d.forward_speed;
     d.hold_time = quantity_or(drive, "lead_in", D::kTime, 1.0) + d.window;
   }
@@ -164,7 +177,7 @@ void read_drive(const YamlNode& drive, SceneFile& s) {
   if (const auto fraction = drive.find("dt_fraction")) {
     const double f = quantity(*fraction, D::kNone);
     if (!(f > 0 && f <= d.max_rayleigh_fraction))
-      fraction->fail(fmt::format("must be in (0, {}] (the largest fraction of the Rayleigh time the engine accepts)",
+      fail_key(*fraction, fmt::format("must be in (0, {}] (the largest fraction of the Rayleigh time the engine accepts)",
                                  d.max_rayleigh_fraction));
     d.dt = typed(f * dem::rayleigh_time(s.block.material, 0.5 * s.block.min_diameter));
   } else {
@@ -174,8 +187,8 @@ void read_drive(const YamlNode& drive, SceneFile& s) {
   d.target_pull_error = quantity_or(drive, "target_pull_error", D::kForce, 0.0);
   d.target_torque_error = quantity_or(drive, "target_torque_error", D::kTorque, 0.0);
   d.early_stop_check = quantity_or(drive, "early_stop_check", D::kTime, 0.25);
-  if (d.target_pull_error < 0) drive.at("target_pull_error").fail("must not be negative (0: no target)");
-  if (d.target_torque_error < 0) drive.at("target_torque_error").fail("must not be negative (0: no target)");
+  if (d.target_pull_error < 0) fail_key(drive.at("target_pull_error"), "must not be negative (0: no target)");
+  if (d.target_torque_error < 0) fail_key(drive.at("target_torque_error"), "must not be negative (0: no target)");
   positive(drive, "early_stop_check", d.early_stop_check);
   d.slip_tolerance = quantity_or(drive, "slip_tolerance", D::kNone, 0.01);
   d.speed_tolerance = quantity_or(drive, "speed_tolerance", D::kNone, 0.02);
@@ -185,7 +198,7 @@ void read_drive(const YamlNode& drive, SceneFile& s) {
   d.gains.force_per_speed_error = drive.optional<double>("force_gain", 0.0);
   d.gains.torque_per_spin_error = drive.optional<double>("torque_gain", 0.0);
   if (!digging) positive(drive, "forward_speed", d.forward_speed);
-  if (!(d.slip < 1.0)) drive.at("slip").fail("slip must be below 1");
+  if (!(d.slip < 1.0)) drive.at("slip").fail("key 'drive.slip': slip must be below 1");
   positive(drive, "hold", d.hold_time);
   positive(drive, "dt", d.dt);
   s.block.dt = d.dt;
@@ -208,7 +221,7 @@ void read_sleep(const YamlNode& sleep, SceneFile& s) {
                                                         {"wake_speed", z.wake_speed},
                                                         {"check_interval", z.check_interval}};
   for (const auto& [key, value] : values)
-    if (value < 0) sleep.at(key).fail("must not be negative");
+    if (value < 0) fail_key(sleep.at(key), "must not be negative");
 }
 
 // bed.length: auto (see the header)
@@ -230,14 +243,17 @@ SceneFile load_scene(const YamlNode& root) {
   s.drive.experiment = experiment_from(root.at("experiment"));
   const bool digging = s.drive.experiment == terra::Experiment::kDigging;
   // a section left out entirely takes the paper's values
-  const YamlDoc empty = load_yaml_string("{}", s.source);
+  const auto file = std::make_shared<const std::string>(s.source);
+  const auto section_or_empty = [&](const char* name) {
+    return root.find(name).value_or(YamlNode::assembled({}, file, name, YAML::Mark()));
+  };
   read_wheel(root.at("wheel"), s);
-  const YamlNode bed = root.find("bed").value_or(empty.root());
+  const YamlNode bed = section_or_empty("bed");
   read_bed(bed, s);
   if (!digging && !root.has("drive"))
     root.fail("missing required section 'drive' (a " + std::string(terra::experiment_name(s.drive.experiment)) +
               " needs at least its 'slip')");
-  read_drive(root.find("drive").value_or(empty.root()), s);
+  read_drive(section_or_empty("drive"), s);
   if (s.bed.length == 0.0) {
     s.bed.length = auto_bed_length(s);
     s.block.height = terra::required_block_height(s.bed, s.block.max_diameter) * 1.05;
@@ -248,6 +264,7 @@ SceneFile load_scene(const YamlNode& root) {
     s.write_series = outputs->optional<bool>("series", true);
     s.snapshot_interval = quantity_or(*outputs, "snapshot_interval", D::kTime, 0.0);
   }
+  check_scene(s, root);  // ranges and cross-checks, before anything is built
   return s;
 }
 

@@ -9,6 +9,9 @@
 
 #include <fmt/format.h>
 
+#include "common/atomic_file.hpp"
+#include "common/error.hpp"
+#include "store/database_file.hpp"
 #include "store/schema.hpp"
 #include "store/series_samples.hpp"
 
@@ -19,6 +22,11 @@ namespace {
 double now_seconds() {
   using namespace std::chrono;
   return duration<double>(system_clock::now().time_since_epoch()).count();
+}
+
+// beds live in <work dir>/beds/<key>.h5: stored relative to the work dir, so it can move
+std::string stored_bed_file(const std::string& file) {
+  return (std::filesystem::path("beds") / std::filesystem::path(file).filename()).string();
 }
 
 std::vector<RunStatus> read_statuses(Statement& q) {
@@ -38,9 +46,10 @@ std::string host_name() {
 }
 
 CampaignStore CampaignStore::open(const std::filesystem::path& path) {
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  const std::span<const Migration> migrations = schema_migrations();
+  check_database_for_writing(path, migrations.empty() ? 0 : migrations.back().version);  // refusals change nothing
   SqliteDb db = SqliteDb::open(path);
-  migrate(db, schema_migrations());
+  migrate(db, migrations);
   return CampaignStore(std::move(db));
 }
 
@@ -93,7 +102,7 @@ void CampaignStore::record_bed(const std::string& key, const std::string& key_te
   db_.prepare(
          "INSERT INTO beds(key, key_text, file, particles, frozen, bulk_density, solid_fraction, coordination, "
          "build_seconds, recorded_at) VALUES(?,?,?,?,?,?,?,?,?,?) ON CONFLICT(key) DO UPDATE SET file = excluded.file")
-      .bind(1, key).bind(2, key_text).bind(3, file).bind(4, f.particles).bind(5, f.frozen)
+      .bind(1, key).bind(2, key_text).bind(3, stored_bed_file(file)).bind(4, f.particles).bind(5, f.frozen)
       .bind(6, f.bulk_density).bind(7, f.solid_fraction).bind(8, f.coordination).bind(9, f.build_seconds)
       .bind(10, now_seconds()).run();
 }
@@ -111,13 +120,24 @@ void CampaignStore::mark_running(const std::string& id, int threads) {
 }
 
 void CampaignStore::record_outcome(const std::string& id, const RunOutcome& o, double attempt_wall) {
-  // read before the transaction: a series that cannot be read leaves the run done without
-  // samples (plot names it), it does not lose the run
+  // read before the transaction. A series that fails its checks does not lose the run
+  // (its metrics come from the verified outcome): it is moved aside, the run is done
+  // without samples, and its error column says why (plot and status name it).
   std::optional<SeriesSamples> samples;
-  if (o.status == "done" && !o.series_file.empty() && std::filesystem::exists(o.series_file)) try {
-      samples = downsample(terra::read_time_series(o.series_file));
-    } catch (const std::exception&) {
+  std::string series_problem;
+  std::string stored_series;
+  if (o.status == "done" && !o.series_file.empty()) {
+    const std::filesystem::path file = o.read_from.empty() ? std::filesystem::path(o.series_file)
+                                                           : o.read_from.parent_path() / o.series_file;
+    stored_series = (std::filesystem::path("runs") / id / o.series_file).string();  // relative to the work dir
+    try {
+      samples = downsample(terra::read_time_series(file, "/series", id));
+    } catch (const wheelsoil::Error& e) {
+      series_problem = std::string("done, but its series was refused: ") + e.what();
+      if (std::filesystem::exists(file)) series_problem += "; moved aside to " + wheelsoil::set_aside(file).string();
+      stored_series.clear();
     }
+  }
   Transaction t(db_);
   if (samples) store_series_samples(db_, id, *samples);
   db_.prepare("DELETE FROM metrics WHERE run_id = ?").bind(1, id).run();
@@ -139,7 +159,7 @@ void CampaignStore::record_outcome(const std::string& id, const RunOutcome& o, d
       "soil_particles = ?, wheel_members = ?, escaped_grains = ?, window_start = ?, window_end = ?, "
       "tracking_ok = ?, tracking_message = ?, resumed_from_step = ?, series_file = ? WHERE id = ?");
   u.bind(1, o.status);
-  text_or_null(u, 2, o.error);
+  text_or_null(u, 2, series_problem.empty() ? o.error : series_problem);
   u.bind(3, now_seconds()).bind(4, attempt_wall).bind(5, o.cpu_seconds).bind(6, o.simulated_time).bind(7, o.threads);
   text_or_null(u, 8, o.host.empty() ? host_name() : o.host);
   text_or_null(u, 9, o.engine_version);
@@ -147,7 +167,7 @@ void CampaignStore::record_outcome(const std::string& id, const RunOutcome& o, d
   u.bind(11, o.effects).bind(12, o.soil_particles).bind(13, o.wheel_members).bind(14, o.escaped_grains)
       .bind(15, o.window_start).bind(16, o.window_end).bind(17, o.tracking_ok ? 1 : 0).bind(18, o.tracking_message)
       .bind(19, o.resumed_from_step);
-  text_or_null(u, 20, o.series_file);
+  text_or_null(u, 20, stored_series);
   u.bind(21, id).run();
   t.commit();
 }

@@ -1,5 +1,9 @@
 #include "store/series_samples.hpp"
 
+#include "common/atomic_file.hpp"
+#include "common/error.hpp"
+#include "io/sealed_file.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -69,22 +73,30 @@ std::vector<std::string> runs_without_series(SqliteDb& db, const std::string& st
 }
 
 int backfill_series_samples(SqliteDb& db, const std::string& study, const std::string& preset,
-                            const std::filesystem::path& work_dir) {
+                            const std::filesystem::path& work_dir, std::vector<std::string>& refused) {
   std::vector<std::pair<std::string, std::filesystem::path>> found;
   {
     Statement q = db.prepare(kDoneRunsWithoutSamples);
     q.bind(1, study).bind(2, preset);
     for (Statement& row : q.rows()) {
       const std::filesystem::path in_work = work_dir / "runs" / row.column_text(0) / "series.h5";
-      const std::filesystem::path recorded = row.column_text(2);
+      const std::filesystem::path recorded = work_dir / row.column_text(2);  // relative (absolute: older rows)
       if (std::filesystem::exists(in_work)) found.emplace_back(row.column_text(0), in_work);
-      else if (!recorded.empty() && std::filesystem::exists(recorded)) found.emplace_back(row.column_text(0), recorded);
+      else if (!row.column_text(2).empty() && std::filesystem::exists(recorded))
+        found.emplace_back(row.column_text(0), recorded);
     }
   }
+  std::vector<std::pair<std::string, SeriesSamples>> samples;
+  for (const auto& [id, file] : found) try {
+      // runs done before series were sealed have unsealed files: read them as they are
+      samples.emplace_back(id, downsample(terra::read_time_series(file, "/series", dem::io::is_sealed(file) ? id : "")));
+    } catch (const wheelsoil::Error& e) {
+      refused.push_back(std::string(e.what()) + "; moved aside to " + wheelsoil::set_aside(file).string());
+    }
   Transaction t(db);
-  for (const auto& [id, file] : found) store_series_samples(db, id, downsample(terra::read_time_series(file)));
+  for (const auto& [id, s] : samples) store_series_samples(db, id, s);
   t.commit();
-  return static_cast<int>(found.size());
+  return static_cast<int>(samples.size());
 }
 
 }  // namespace campaign

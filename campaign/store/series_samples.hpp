@@ -34,9 +34,11 @@ void store_series_samples(SqliteDb& db, const std::string& run_id, const SeriesS
 std::vector<std::string> runs_without_series(SqliteDb& db, const std::string& study, const std::string& preset);
 
 // Stores the samples of every done run of the study's preset that has none and whose
-// series file exists (work_dir/runs/<id>/series.h5, else runs.series_file). Returns
+// series file exists (work_dir/runs/<id>/series.h5, else runs.series_file, relative
+// to work_dir). A series that fails its checks (terra::read_time_series: damaged, of
+// another run) is moved aside and listed in `refused`; the others are stored. Returns
 // how many runs it filled.
 int backfill_series_samples(SqliteDb& db, const std::string& study, const std::string& preset,
-                            const std::filesystem::path& work_dir);
+                            const std::filesystem::path& work_dir, std::vector<std::string>& refused);
 
 }  // namespace campaign

@@ -45,9 +45,24 @@ bool only_whitespace_or_semicolons(std::string_view text) {
 
 }  // namespace
 
+namespace {
+wheelsoil::ErrorCategory category_of(int code) {
+  switch (code & 0xff) {
+    case SQLITE_IOERR: case SQLITE_CANTOPEN: case SQLITE_FULL: case SQLITE_CORRUPT: case SQLITE_NOTADB:
+    case SQLITE_READONLY: case SQLITE_PERM: case SQLITE_BUSY: case SQLITE_LOCKED: case SQLITE_NOLFS:
+    case SQLITE_PROTOCOL:
+      return wheelsoil::ErrorCategory::kIo;
+    case SQLITE_ERROR: case SQLITE_AUTH: case SQLITE_INTERRUPT: case SQLITE_TOOBIG:
+      return wheelsoil::ErrorCategory::kBadInput;
+    default:
+      return wheelsoil::ErrorCategory::kInternal;
+  }
+}
+}  // namespace
+
 SqliteError::SqliteError(const std::string& what, int extended_code, std::string path,
                          std::string sql)
-    : std::runtime_error(what),
+    : wheelsoil::Error(category_of(extended_code), what),
       extended_code_(extended_code),
       path_(std::move(path)),
       sql_(std::move(sql)) {}
@@ -84,14 +99,29 @@ SqliteDb SqliteDb::open(const std::filesystem::path& path, OpenMode mode,
   return db;
 }
 
+SqliteDb SqliteDb::open_uri(const std::string& uri, const std::string& path) {
+  int flags = SQLITE_OPEN_READONLY | SQLITE_OPEN_URI;
+#ifdef SQLITE_OPEN_EXRESCODE
+  flags |= SQLITE_OPEN_EXRESCODE;
+#endif
+  sqlite3* raw = nullptr;
+  const int rc = sqlite3_open_v2(uri.c_str(), &raw, flags, nullptr);
+  SqliteDb db(raw, path);
+  if (rc != SQLITE_OK) fail(raw, path, "cannot open database", "", rc);
+  sqlite3_extended_result_codes(raw, 1);
+  sqlite3_busy_timeout(raw, 10000);
+  return db;
+}
+
 SqliteDb::SqliteDb(SqliteDb&& other) noexcept
-    : db_(std::exchange(other.db_, nullptr)), path_(std::move(other.path_)) {}
+    : db_(std::exchange(other.db_, nullptr)), path_(std::move(other.path_)), deadline_(std::move(other.deadline_)) {}
 
 SqliteDb& SqliteDb::operator=(SqliteDb&& other) noexcept {
   if (this != &other) {
     sqlite3_close_v2(db_);
     db_ = std::exchange(other.db_, nullptr);
     path_ = std::move(other.path_);
+    deadline_ = std::move(other.deadline_);
   }
   return *this;
 }
@@ -123,12 +153,36 @@ Statement SqliteDb::prepare(std::string_view sql) {
   }
   const auto consumed = static_cast<std::size_t>(tail - sql.data());
   if (!only_whitespace_or_semicolons(sql.substr(consumed))) {
-    throw SqliteError(fmt::format("{}: prepare() takes one statement, use exec() for several; "
-                                  "SQL: {}",
-                                  path_, sql_excerpt(sql)),
-                      SQLITE_MISUSE, path_, std::string(sql));
+    throw SqliteError(fmt::format("{}: one SQL statement at a time; more follows '{}'", path_,
+                                  sql_excerpt(sql.substr(0, consumed))),
+                      SQLITE_ERROR, path_, std::string(sql));
   }
   return statement;
+}
+
+void SqliteDb::set_time_limit(std::chrono::milliseconds limit) {
+  if (limit.count() <= 0) {
+    sqlite3_progress_handler(db_, 0, nullptr, nullptr);
+    deadline_.reset();
+    return;
+  }
+  deadline_ = std::make_unique<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now() + limit);
+  constexpr int kStepsBetweenChecks = 10000;
+  sqlite3_progress_handler(
+      db_, kStepsBetweenChecks,
+      [](void* deadline) {
+        return std::chrono::steady_clock::now() > *static_cast<std::chrono::steady_clock::time_point*>(deadline) ? 1 : 0;
+      },
+      deadline_.get());
+}
+
+void SqliteDb::forbid_attach() {
+  sqlite3_set_authorizer(
+      db_,
+      [](void*, int action, const char*, const char*, const char*, const char*) {
+        return action == SQLITE_ATTACH || action == SQLITE_DETACH ? SQLITE_DENY : SQLITE_OK;
+      },
+      nullptr);
 }
 
 std::int64_t SqliteDb::last_insert_rowid() const { return sqlite3_last_insert_rowid(db_); }
@@ -224,6 +278,8 @@ void Statement::run() {
   while (step()) {
   }
 }
+
+bool Statement::is_readonly() const { return sqlite3_stmt_readonly(statement_) != 0; }
 
 void Statement::reset() { sqlite3_reset(statement_); }  // errors were reported by step()
 

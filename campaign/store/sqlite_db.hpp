@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <iterator>
+#include <memory>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -16,12 +17,17 @@
 #include <utility>
 #include <vector>
 
+#include "common/error.hpp"
+
 struct sqlite3;
 struct sqlite3_stmt;
 
 namespace campaign {
 
-class SqliteError : public std::runtime_error {
+// Its category follows SQLite's primary code: files that cannot be opened, read,
+// written or are not databases are I/O; a statement SQLite rejects (syntax, a refused
+// or interrupted query) is bad input; misuse of this API is internal.
+class SqliteError : public wheelsoil::Error {
  public:
   SqliteError(const std::string& what, int extended_code, std::string path, std::string sql);
   [[nodiscard]] int extended_code() const { return extended_code_; }
@@ -92,6 +98,8 @@ class Statement {
   [[nodiscard]] std::vector<std::byte> column_blob(int index) const;
 
   [[nodiscard]] const std::string& sql() const { return sql_; }
+  // sqlite3_stmt_readonly: true when stepping it cannot change the database file.
+  [[nodiscard]] bool is_readonly() const;
 
   // Row iteration: for (Statement& row : stmt.rows()) { row.column_int64(0); }
   class RowIterator {
@@ -136,6 +144,9 @@ class SqliteDb {
  public:
   static SqliteDb open(const std::filesystem::path& path, OpenMode mode = OpenMode::ReadWrite,
                        std::chrono::milliseconds busy_timeout = std::chrono::seconds(10));
+  // Opens an SQLite URI ("file:x.db?mode=ro&immutable=1") with the flags it names;
+  // `path` is what messages call it.
+  static SqliteDb open_uri(const std::string& uri, const std::string& path);
   SqliteDb(SqliteDb&& other) noexcept;
   SqliteDb& operator=(SqliteDb&& other) noexcept;
   SqliteDb(const SqliteDb&) = delete;
@@ -146,6 +157,12 @@ class SqliteDb {
   void exec(std::string_view sql);
   [[nodiscard]] Statement prepare(std::string_view sql);
 
+  // Statements stepped after this fail with SQLITE_INTERRUPT once `limit` has passed
+  // (checked every few thousand virtual-machine steps); 0 removes the limit.
+  void set_time_limit(std::chrono::milliseconds limit);
+  // Statements that ATTACH or DETACH a database fail to prepare ("not authorized").
+  void forbid_attach();
+
   [[nodiscard]] std::int64_t last_insert_rowid() const;
   [[nodiscard]] std::int64_t changes() const;
   [[nodiscard]] const std::string& path() const { return path_; }
@@ -155,6 +172,8 @@ class SqliteDb {
   SqliteDb(sqlite3* db, std::string path) : db_(db), path_(std::move(path)) {}
   sqlite3* db_ = nullptr;
   std::string path_;
+  // heap-held so the progress handler's pointer survives moves of the SqliteDb
+  std::unique_ptr<std::chrono::steady_clock::time_point> deadline_;
 };
 
 // BEGIN IMMEDIATE on construction (takes the write lock up front, so a busy

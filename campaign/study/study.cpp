@@ -1,8 +1,11 @@
 #include "study/study.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <map>
 #include <memory>
+#include <unordered_set>
 
 #include "terra/bed_file.hpp"
 
@@ -64,25 +67,30 @@ Overrides dotted_layer(const YamlNode& map) {
 }
 
 // The scene of base <- layers, read by the same code as a scene file, so every
-// value keeps its own line and column.
+// value keeps its own line and column. The scene is an assembled map of the layers'
+// own nodes (YamlNode::assembled): nothing is copied, so each run costs the same.
 SceneFile resolve_scene(const YamlNode& where, const Overrides& merged) {
-  std::map<std::string, YAML::Node> sections;
-  YAML::Node root(YAML::NodeType::Map);
+  const auto file = std::make_shared<const std::string>(where.file());
+  std::vector<std::pair<std::string, YamlNode>> root;
+  std::vector<std::pair<std::string, std::vector<std::pair<std::string, YamlNode>>>> sections;
   for (const auto& [path, value] : merged) {
     if (value.is_null()) continue;  // removed by a preset
-    YAML::Node leaf = value.raw();
     const auto dot = path.find('.');
     if (dot == std::string::npos) {
-      root[path] = leaf;
+      root.emplace_back(path, value.renamed(path));
       continue;
     }
-    auto [it, fresh] = sections.try_emplace(path.substr(0, dot), YAML::Node(YAML::NodeType::Map));
-    it->second[path.substr(dot + 1)] = leaf;
+    const std::string section = path.substr(0, dot);
+    auto it = std::find_if(sections.begin(), sections.end(), [&](const auto& s) { return s.first == section; });
+    if (it == sections.end()) it = sections.insert(sections.end(), {section, {}});
+    it->second.emplace_back(path.substr(dot + 1), value.renamed(path));
   }
-  for (auto& [name, node] : sections) root[name] = node;
-  const YamlNode scene(root, std::make_shared<const std::string>(where.file()), "",
-                       YAML::Mark());
-  return load_scene(scene);
+  // a section is placed where its first value is (a check across its keys fails there)
+  for (auto& [name, entries] : sections) {
+    const YAML::Mark first = entries.front().second.mark();
+    root.emplace_back(name, YamlNode::assembled(std::move(entries), file, name, first));
+  }
+  return load_scene(YamlNode::assembled(std::move(root), file, ""));
 }
 
 // resolve_scene, with errors that a check across keys raised on a section or the
@@ -102,6 +110,32 @@ SceneFile resolve(const YamlNode& where, const Overrides& merged, const std::str
 Overrides merge(Overrides base, const Overrides& layer) {
   for (const auto& [path, value] : layer) set(base, path, value);
   return base;
+}
+
+// Above this many runs a study is refused before it is expanded: a study that large is
+// a matrix written by mistake, or a campaign for several study files.
+constexpr std::size_t kMaxStudyRuns = 100000;
+
+// How many combinations a block makes, counted from its lists (none expanded), with
+// the count capped so that a 10^6 x 10^6 product cannot overflow.
+std::size_t combination_count(const YamlNode& block) {
+  std::size_t n = 1;
+  const auto times = [&n](std::size_t k) { n = k == 0 ? 0 : std::min(n * k, kMaxStudyRuns * 1000); };
+  if (const auto product = block.find("product"); product && product->is_map())
+    for (const auto& [path, values] : product->entries()) times(values.is_sequence() ? values.size() : 1);
+  if (const auto zip = block.find("zip"); zip && zip->is_map() && zip->size() > 0)
+    times(zip->entries().front().second.is_sequence() ? zip->entries().front().second.size() : 1);
+  if (const auto rows = block.find("rows"); rows && rows->is_sequence()) times(rows->size());
+  return n;
+}
+
+void check_not_empty(const YamlNode& block, std::string_view key) {
+  const std::optional<YamlNode> part = block.find(key);
+  if (part && part->size() == 0 && !part->is_scalar())
+    part->fail("'" + std::string(key) + "' is empty: give its values, or leave the key out");
+  if (part && !(key == "rows" ? part->is_sequence() : part->is_map()))
+    part->fail(key == "rows" ? "expected a list of rows (maps of scene values)"
+                             : "expected a map of scene keys to lists of values");
 }
 
 struct Combination {
@@ -168,9 +202,14 @@ std::optional<std::string> field(const SceneFile& s, const std::string& path) {
 
 // An exclude entry matches a run when the run sets every key of the entry (in its
 // base, preset, block or row) to the same value, compared after units are resolved.
-bool excluded(const YamlNode& where, const Overrides& run, const SceneFile& scene, const YamlNode& excludes) {
+// `matched` counts, per entry, the runs it removed (an entry that removes none is an error).
+bool excluded(const YamlNode& where, const Overrides& run, const SceneFile& scene, const YamlNode& excludes,
+              std::vector<int>& matched) {
   if (!excludes.is_sequence()) excludes.fail("expected a list of maps of scene values");
+  matched.resize(excludes.size());
+  std::size_t index = 0;
   for (const YamlNode& entry : excludes.items()) {
+    const std::size_t k = index++;
     bool all = true;
     for (const auto& [path, value] : dotted_layer(entry)) {
       const auto mine = std::find_if(run.begin(), run.end(), [&](const auto& kv) { return kv.first == path; });
@@ -187,9 +226,18 @@ bool excluded(const YamlNode& where, const Overrides& run, const SceneFile& scen
       }
       if (!all) break;
     }
-    if (all) return true;
+    if (all) {
+      ++matched[k];
+      return true;
+    }
   }
   return false;
+}
+
+void check_all_matched(const YamlNode& excludes, const std::vector<int>& matched) {
+  for (std::size_t k = 0; k < matched.size(); ++k)
+    if (matched[k] == 0)
+      excludes.at(k).fail("this exclude entry matches no run of the matrix (a typo in a key or value?)");
 }
 
 }  // namespace
@@ -241,38 +289,52 @@ Study load_study(const std::filesystem::path& path, const std::optional<std::str
     study.runs.push_back({run_id(s), "(the study's one run)", {}, s, terra::bed_key(s.block, s.bed)});
     return study;
   }
+  std::size_t planned = 0;
   for (const YamlNode& block : blocks) {
     if (!block.is_map()) block.fail("a matrix block is a map of product, zip, rows, set and exclude");
     block.check_keys({"product", "zip", "rows", "set", "exclude"});
+    for (const std::string_view key : {"product", "zip", "rows"}) check_not_empty(block, key);
+    planned += combination_count(block);
+    if (planned > kMaxStudyRuns)
+      block.fail(fmt::format("the matrix makes more than {} runs (this block alone {}); the limit is {}: split "
+                             "the study, or narrow its lists", std::min(planned, kMaxStudyRuns * 1000),
+                             combination_count(block), kMaxStudyRuns));
+  }
+  std::unordered_set<std::string> ids;
+  std::vector<int> global_matched;
+  for (const YamlNode& block : blocks) {
+    std::unordered_set<std::string> labels;  // a label is its block's values (two blocks may share rows)
     const Overrides constants = block.has("set") ? dotted_layer(block.at("set")) : Overrides{};
+    std::vector<int> block_matched;
     for (const Combination& c : combinations(block)) {
       const Overrides run = merge(merge(scene, constants), c.values);
       std::string label;
       for (const auto& [k, v] : c.written) label += (label.empty() ? "" : " ") + k + "=" + v;
       const SceneFile s = resolve(block, run, "'" + label + "' of preset " + study.preset);
       const std::string id = run_id(s);
-      if ((block.has("exclude") && excluded(block, run, s, block.at("exclude"))) ||
-          (global_exclude && excluded(block, run, s, *global_exclude)))
-        continue;
-      bool duplicate = false;
-      for (const StudyRun& r : study.runs) duplicate = duplicate || r.id == id;
-      if (duplicate) {
-        ++study.merged_duplicates;
+      // both are tried, so each entry's count is true
+      const bool by_block = block.has("exclude") && excluded(block, run, s, block.at("exclude"), block_matched);
+      const bool by_study = global_exclude && excluded(block, run, s, *global_exclude, global_matched);
+      if (by_block || by_study) continue;
+      if (!label.empty() && !labels.insert(label).second)
+        block.fail("the run '" + label + "' is listed twice (the same matrix values in two places)");
+      if (!ids.insert(id).second) {
+        ++study.merged_duplicates;  // same physics under another label (e.g. flat beds of every wavenumber)
         continue;
       }
       study.runs.push_back({id, label, c.written, s, terra::bed_key(s.block, s.bed)});
     }
+    if (block.has("exclude")) check_all_matched(block.at("exclude"), block_matched);
   }
+  if (global_exclude) check_all_matched(*global_exclude, global_matched);
   return study;
 }
 
 std::vector<std::pair<std::string, const StudyRun*>> study_beds(const Study& study) {
   std::vector<std::pair<std::string, const StudyRun*>> beds;
-  for (const StudyRun& r : study.runs) {
-    bool seen = false;
-    for (const auto& b : beds) seen = seen || b.first == r.bed_key;
-    if (!seen) beds.emplace_back(r.bed_key, &r);
-  }
+  std::unordered_set<std::string> seen;
+  for (const StudyRun& r : study.runs)
+    if (seen.insert(r.bed_key).second) beds.emplace_back(r.bed_key, &r);
   return beds;
 }
 

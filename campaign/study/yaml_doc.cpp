@@ -27,7 +27,7 @@ std::string quoted_path(const std::string& path) {
 }  // namespace
 
 YamlError::YamlError(std::string file, int line, int column, const std::string& message)
-    : std::runtime_error(fmt::format("{}: {}", location_of(file, line, column), message)),
+    : wheelsoil::Error(wheelsoil::ErrorCategory::kBadInput, fmt::format("{}: {}", location_of(file, line, column), message)),
       message_(message),
       file_(std::move(file)),
       line_(line),
@@ -43,7 +43,21 @@ YamlNode& YamlNode::operator=(const YamlNode& other) {
   file_ = other.file_;
   path_ = other.path_;
   mark_ = other.mark_;
+  assembled_ = other.assembled_;
   return *this;
+}
+
+YamlNode YamlNode::assembled(Entries entries, std::shared_ptr<const std::string> file, std::string path,
+                             YAML::Mark mark) {
+  YamlNode map(YAML::Node(), std::move(file), std::move(path), mark);
+  map.assembled_ = std::make_shared<const Entries>(std::move(entries));
+  return map;
+}
+
+YamlNode YamlNode::renamed(std::string path) const {
+  YamlNode copy = *this;
+  copy.path_ = std::move(path);
+  return copy;
 }
 
 void YamlNode::fail(const std::string& message) const { throw located(*file_, mark_, message); }
@@ -54,7 +68,7 @@ std::string YamlNode::describe_path() const {
 }
 
 std::string YamlNode::describe_value() const {
-  if (node_.IsMap()) return "a map";
+  if (is_map()) return "a map";
   if (node_.IsSequence()) return "a sequence";
   if (!node_.IsScalar()) return "null";
   constexpr std::size_t kMaxShown = 40;
@@ -68,7 +82,7 @@ void YamlNode::fail_conversion(std::string_view expected) const {
 }
 
 void YamlNode::require_map(std::string_view wanted) const {
-  if (!node_.IsMap()) {
+  if (!is_map()) {
     fail(fmt::format("{}: expected a map (looking up '{}'), got {}", describe_path(), wanted,
                      describe_value()));
   }
@@ -84,6 +98,11 @@ YamlNode YamlNode::child(const YAML::Node& key, const YAML::Node& value) const {
 }
 
 std::optional<YamlNode> YamlNode::find(std::string_view key) const {
+  if (assembled_ != nullptr) {
+    for (const auto& [name, value] : *assembled_)
+      if (name == key) return value;
+    return std::nullopt;
+  }
   if (!node_.IsMap()) return std::nullopt;
   // Iterate rather than node_[key]: the key's own mark is needed, and the first
   // of duplicated keys wins, as in yaml-cpp's lookup.
@@ -123,6 +142,7 @@ std::vector<YamlNode> YamlNode::items() const {
 }
 
 std::vector<std::pair<std::string, YamlNode>> YamlNode::entries() const {
+  if (assembled_ != nullptr) return *assembled_;
   if (!node_.IsMap()) fail_conversion("a map");
   std::vector<std::pair<std::string, YamlNode>> result;
   for (const auto& entry : node_)
@@ -131,6 +151,14 @@ std::vector<std::pair<std::string, YamlNode>> YamlNode::entries() const {
 }
 
 void YamlNode::check_keys(std::span<const std::string_view> allowed) const {
+  if (assembled_ != nullptr) {
+    // entries of an assembled map are unique by construction; each is placed at its value
+    for (const auto& [name, value] : *assembled_)
+      if (std::find(allowed.begin(), allowed.end(), name) == allowed.end())
+        value.fail(fmt::format("unknown key '{}' in {} (allowed: {})", name, quoted_path(path_),
+                               fmt::join(allowed, ", ")));
+    return;
+  }
   if (!node_.IsMap()) fail_conversion("a map");
   std::vector<std::pair<std::string, YAML::Mark>> seen;
   for (const auto& entry : node_) {
@@ -158,8 +186,67 @@ void YamlNode::check_keys(std::span<const std::string_view> allowed) const {
 
 // --- loading -----------------------------------------------------------------
 
+namespace {
+
+// Far above any real study or scene (the largest committed study has a few hundred
+// nodes), far below what an alias bomb expands to: the walk below stops there.
+constexpr std::size_t kMaxNodes = 200000;
+
+// Every map of the document, once: duplicated keys (which yaml-cpp accepts, keeping
+// the first) are errors at the second, and a document whose aliases expand past
+// kMaxNodes is refused instead of walked for ever.
+void check_document(const std::string& file, const YAML::Node& node, const std::string& path, std::size_t& visited,
+                    int depth) {
+  if (++visited > kMaxNodes || depth > 64)
+    throw located(file, node.Mark(),
+                  fmt::format("the document expands to more than {} nodes or {} levels (aliases of aliases?)",
+                              kMaxNodes, 64));
+  if (node.IsSequence()) {
+    for (const auto& item : node) check_document(file, item, path, visited, depth + 1);
+  } else if (node.IsMap()) {
+    std::vector<std::pair<std::string, YAML::Mark>> seen;
+    for (const auto& entry : node) {
+      if (entry.first.IsScalar()) {
+        const std::string& name = entry.first.Scalar();
+        for (const auto& [other, other_mark] : seen)
+          if (other == name)
+            throw located(file, entry.first.Mark(),
+                          fmt::format("duplicate key '{}' in {} (first at line {})", name, quoted_path(path),
+                                      other_mark.line + 1));
+        seen.emplace_back(name, entry.first.Mark());
+      }
+      const std::string child = entry.first.IsScalar()
+                                    ? (path.empty() ? entry.first.Scalar() : path + "." + entry.first.Scalar())
+                                    : path;
+      check_document(file, entry.first, path, visited, depth + 1);
+      check_document(file, entry.second, child, visited, depth + 1);
+    }
+  }
+}
+
+// Line and column of byte `offset` of `text`, 1-based.
+std::pair<int, int> position_of(std::string_view text, std::size_t offset) {
+  int line = 1, column = 1;
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return {line, column};
+}
+
+}  // namespace
+
 YamlDoc load_yaml_string(std::string_view text, std::string virtual_name) {
   auto file = std::make_shared<const std::string>(std::move(virtual_name));
+  if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);  // a UTF-8 byte order mark: allowed by YAML
+  if (const auto nul = text.find('\0'); nul != std::string_view::npos) {
+    const auto [line, column] = position_of(text, nul);
+    throw YamlError(*file, line, column, "not a text file: a NUL byte (binary data, or UTF-16/32 text)");
+  }
   std::vector<YAML::Node> documents;
   try {
     documents = YAML::LoadAll(std::string(text));
@@ -171,6 +258,8 @@ YamlDoc load_yaml_string(std::string_view text, std::string virtual_name) {
                   fmt::format("expected one YAML document, found {}", documents.size()));
   }
   if (documents.empty()) return YamlDoc(YamlNode(YAML::Node(), file, "", YAML::Mark()));
+  std::size_t visited = 0;
+  check_document(*file, documents[0], "", visited, 0);
   return YamlDoc(YamlNode(documents[0], file, "", documents[0].Mark()));
 }
 
@@ -179,10 +268,16 @@ YamlDoc load_yaml_file(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path, ec)) throw YamlError(path.string(), 0, 0, "no such file");
   if (std::filesystem::is_directory(path, ec))
     throw YamlError(path.string(), 0, 0, "is a directory");
+  constexpr std::uintmax_t kMaxBytes = 4 << 20;  // a study is a page or two; 4 MB is a mistake
+  if (const auto bytes = std::filesystem::file_size(path, ec); !ec && bytes > kMaxBytes)
+    throw YamlError(path.string(), 0, 0, fmt::format("{} bytes: larger than the {} a study or scene file may be",
+                                                     bytes, kMaxBytes));
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
   if (in) text << in.rdbuf();
   if (!in) throw YamlError(path.string(), 0, 0, "cannot read file");
+  if (text.str().find_first_not_of(" \t\r\n") == std::string::npos)
+    throw YamlError(path.string(), 0, 0, "an empty file (expected a YAML map)");
   return load_yaml_string(text.str(), path.string());
 }
 

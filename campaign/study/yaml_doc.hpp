@@ -18,9 +18,12 @@
 #include <utility>
 #include <vector>
 
+#include "common/error.hpp"
+
 namespace campaign {
 
-class YamlError : public std::runtime_error {
+// A study or scene file that cannot be accepted (bad input), located in its file.
+class YamlError : public wheelsoil::Error {
  public:
   // line and column are 1-based; 0 when unknown (then what() is "file: message").
   YamlError(std::string file, int line, int column, const std::string& message);
@@ -57,6 +60,14 @@ class YamlNode {
   YamlNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string path,
            YAML::Mark mark);
   YamlNode(const YamlNode&) = default;
+  // A map assembled from values of other maps (a study's base, preset and matrix
+  // layers): each entry keeps its own node and location, and no YAML is copied, so
+  // assembling costs the same for every run however large the study.
+  [[nodiscard]] static YamlNode assembled(std::vector<std::pair<std::string, YamlNode>> entries,
+                                          std::shared_ptr<const std::string> file, std::string path,
+                                          YAML::Mark mark = YAML::Mark());
+  // The same value under another key path (where it sits in an assembled map).
+  [[nodiscard]] YamlNode renamed(std::string path) const;
   // YAML::Node's own assignment writes through to the node it refers to (it would
   // change the document); a view must rebind instead.
   YamlNode& operator=(const YamlNode& other);
@@ -66,12 +77,13 @@ class YamlNode {
   [[nodiscard]] const std::string& path() const { return path_; }
   [[nodiscard]] int line() const { return mark_.line + 1; }
   [[nodiscard]] int column() const { return mark_.column + 1; }
+  [[nodiscard]] const YAML::Mark& mark() const { return mark_; }
 
-  [[nodiscard]] bool is_map() const { return node_.IsMap(); }
+  [[nodiscard]] bool is_map() const { return assembled_ != nullptr || node_.IsMap(); }
   [[nodiscard]] bool is_sequence() const { return node_.IsSequence(); }
   [[nodiscard]] bool is_scalar() const { return node_.IsScalar(); }
-  [[nodiscard]] bool is_null() const { return node_.IsNull(); }
-  [[nodiscard]] std::size_t size() const { return node_.size(); }
+  [[nodiscard]] bool is_null() const { return assembled_ == nullptr && node_.IsNull(); }
+  [[nodiscard]] std::size_t size() const { return assembled_ != nullptr ? assembled_->size() : node_.size(); }
 
   [[nodiscard]] bool has(std::string_view key) const;
   // The value at key; throws "missing required key 'k' in 'path'".
@@ -117,10 +129,13 @@ class YamlNode {
   template <YamlScalar T>
   [[nodiscard]] static std::string_view expected_name();
 
+  using Entries = std::vector<std::pair<std::string, YamlNode>>;
+
   YAML::Node node_;
   std::shared_ptr<const std::string> file_;
   std::string path_;
   YAML::Mark mark_;
+  std::shared_ptr<const Entries> assembled_;  // set: an assembled map (node_ is unused)
 };
 
 template <YamlScalar T>

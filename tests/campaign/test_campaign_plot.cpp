@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "cli/exit_codes.hpp"
 #include "cli_runner.hpp"
 #include "store/campaign_store.hpp"
 #include "store/series_samples.hpp"
@@ -217,18 +218,18 @@ TEST_CASE("campaign plot names the runs a figure lacks and draws nothing", "[plo
   fs::remove_all(out);
   const test_cli::Result r =
       test_cli::run({"plot", rough, "--figure", "percent-change-torque", "--db", db, "--out", out.string()});
-  CHECK(r.code == 3);
+  CHECK(r.code == campaign::kExitMissingResults);
   CHECK_THAT(r.err, Contains("10 run(s) of plot_rough preset base are not done"));
   CHECK_THAT(r.err, Contains(study.runs.front().id));
   CHECK_FALSE(fs::exists(out / "percent-change-torque.png"));
 
   const test_cli::Result all = test_cli::run({"plot", rough, "--db", db, "--out", out.string()});
-  CHECK(all.code == 3);
+  CHECK(all.code == campaign::kExitMissingResults);
   CHECK_THAT(all.out, Contains("skipped wheel-path"));
   CHECK_THAT(all.err, Contains("no figure of plot_rough preset base has its data"));
 
   const test_cli::Result digging = test_cli::run({"plot", rough, "--figure", "digging", "--db", db});
-  CHECK(digging.code == 3);
+  CHECK(digging.code == campaign::kExitMissingResults);
   CHECK_THAT(digging.err, Contains("digging does not apply"));
 }
 
@@ -261,7 +262,7 @@ TEST_CASE("export and plot accuracy-cost: cost and means per level against the f
 scene:
   experiment: rough_drive
   wheel: {type: mer}
-  bed: {width: 0.2 m, length: 0.5 m, depth: 0.04 m}
+  bed: {width: 0.2 m, length: 0.5 m, depth: 0.08 m}
   drive: {slip: 0.3, hold: 3 s, dt_fraction: 0.45}
 matrix:
   - rows: [{bed.grain_scale: 1}, {bed.grain_scale: 2}, {bed.grain_scale: 4}]
@@ -317,6 +318,6 @@ matrix:
   check_svg(out / "accuracy-cost.svg");
   const std::string data = read(out / "accuracy-cost.dat");
   CHECK_THAT(data, Contains("# flat, slip 0.30"));
-  CHECK_THAT(data, Contains("0.333333333 3 0.640312424 2 0.141421356 0 1.41421356 4 0.04\n"));
-  CHECK_THAT(data, Contains("1 0 0 0 0 0 0 1 0.04\n"));  // the finest
+  CHECK_THAT(data, Contains("0.333333333 3 0.640312424 2 0.141421356 0 1.41421356 4 0.08\n"));
+  CHECK_THAT(data, Contains("1 0 0 0 0 0 0 1 0.08\n"));  // the finest
 }

@@ -100,7 +100,7 @@ TEST_CASE("campaign query opens the database read-only", "[store][query]") {
     INFO(sql);
     const Cli r = run({"query", "--db", db, sql});
     CHECK(r.code == 2);
-    CHECK_THAT(r.err, Contains("readonly"));
+    CHECK_THAT(r.err, Contains("refused") && Contains(sql));
   }
   const Cli count = run({"query", "--db", db, "--csv", "SELECT COUNT(*) AS n, MIN(status) AS s FROM runs"});
   CHECK(count.out == "n,s\n3,pending\n");

@@ -249,7 +249,7 @@ TEST_CASE("errors carry the SQL, SQLite's message and the extended code", "[sqli
     CHECK_THAT(sqlite_error_from([&] { select.bind(2, 1); }).what(),
                Contains("cannot bind parameter 2") && Contains("SELECT :a"));
     CHECK_THAT(sqlite_error_from([&] { (void)db.prepare("SELECT 1; SELECT 2"); }).what(),
-               Contains("use exec() for several"));
+               Contains("one SQL statement at a time"));
     CHECK_THAT(sqlite_error_from([&] { (void)select.column_int64(0); }).what(),
                Contains("no column 0 in the current row"));
   }

@@ -140,12 +140,16 @@ TEST_CASE("check_keys rejects an unknown key at its own line, listing the allowe
   CHECK_NOTHROW(smoke.check_keys({"duration", "seed", "amplitud"}));
 }
 
-TEST_CASE("check_keys rejects a duplicated key, which yaml-cpp accepts", "[yaml]") {
-  const auto doc = load_yaml_string("slip: 0.1\nload: 3\nslip: 0.2\n", "dup.yaml");
+TEST_CASE("a duplicated key, which yaml-cpp accepts, is refused when the document is read", "[yaml]") {
   CHECK(std::string(yaml_error_from([&] {
-                      doc.root().check_keys({"slip", "load"});
+                      (void)load_yaml_string("slip: 0.1\nload: 3\nslip: 0.2\n", "dup.yaml");
                     }).what()) ==
         "dup.yaml:3:1: duplicate key 'slip' in the top level (first at line 1)");
+  // at any depth, with its path
+  CHECK(std::string(yaml_error_from([&] {
+                      (void)load_yaml_string("drive:\n  dt: 1\n  dt: 2\n", "deep.yaml");
+                    }).what()) ==
+        "deep.yaml:3:3: duplicate key 'dt' in 'drive' (first at line 2)");
 }
 
 TEST_CASE("callers can raise their own errors located at a node", "[yaml]") {
