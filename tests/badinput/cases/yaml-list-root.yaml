@@ -1,0 +1,2 @@
+- study: x
+- scene: y
