@@ -17,6 +17,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # -march=native can change floating-point results (FMA contraction).
 option(WHEELSOIL_NATIVE "Optimise for this machine's CPU (-march=native)" OFF)
 option(WHEELSOIL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# libFuzzer targets (tests/fuzz/, scripts/fuzz.sh): needs clang; implies the sanitizers.
+option(WHEELSOIL_FUZZ "Build the libFuzzer targets (clang) with ASan and UBSan" OFF)
 # CI sets CI=true; warnings are errors there so they cannot pile up.
 if(DEFINED ENV{CI} AND "$ENV{CI}" STREQUAL "true")
   set(_werror_default ON)

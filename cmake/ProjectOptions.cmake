@@ -19,3 +19,13 @@ if(WHEELSOIL_SANITIZE)
     -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(wheelsoil_options INTERFACE -fsanitize=address,undefined)
 endif()
+
+if(WHEELSOIL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "WHEELSOIL_FUZZ needs clang (cmake --preset fuzz)")
+  endif()
+  # every library instrumented for coverage; the fuzz executables link libFuzzer's main
+  target_compile_options(wheelsoil_options INTERFACE
+    -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g)
+  target_link_options(wheelsoil_options INTERFACE -fsanitize=address,undefined)
+endif()

@@ -1,0 +1,3 @@
+# bad input: no scene
+study: bad_missing
+description: nothing to run

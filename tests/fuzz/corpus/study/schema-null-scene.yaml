@@ -1,0 +1,3 @@
+# bad input: a null scene
+study: bad_null
+scene: ~
