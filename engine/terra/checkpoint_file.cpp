@@ -156,7 +156,7 @@ void write_checkpoint(const std::filesystem::path& path, const dem::Checkpoint& 
     f.write("/particles/motion", motion);
     for (const auto& [name, field] : kBodyVectors)
       write_vectors(f, std::string("/bodies/") + name,
-                    gather<dem::Vec3>(st.bodies, [field](const dem::BodyState& b) { return b.*field; }));
+                    gather<dem::Vec3>(st.bodies, [member = field](const dem::BodyState& b) { return b.*member; }));
     write_quats(f, "/bodies/orientation",
                 gather<dem::Quat>(st.bodies, [](const dem::BodyState& b) { return b.orientation; }));
     f.write("/bodies/contacts",
