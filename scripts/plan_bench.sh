@@ -28,6 +28,6 @@ for size in "10 10" "100 10" "100 100" "1000 1000"; do
   study "$1" "$2" > "$work/study.yaml"
   /usr/bin/time -f "%e %M" -o "$work/time" "$campaign" plan "$work/study.yaml" --db "$work/none.db" \
     --work-dir "$work/w" > "$work/out" 2>&1 || true
-  read -r seconds kb < "$work/time"
+  read -r seconds kb < <(tail -1 "$work/time")  # "Command exited with ..." may come first
   echo "$(( $1 * $2 )) runs: $seconds s, peak $(( kb / 1024 )) MB: $(tail -2 "$work/out" | head -1 | cut -c1-110)"
 done

@@ -158,7 +158,8 @@ RunOutcome parse_outcome(const std::string& body, const std::filesystem::path& p
     o.status = n["status"].as<std::string>();
     if (o.status != "done" && o.status != "failed" && o.status != "interrupted")
       throw wheelsoil::IntegrityError(path.string() + ": status '" + o.status +
-                                      "' is not done, failed or interrupted");    o.error = n["error"].as<std::string>("");
+                                      "' is not done, failed or interrupted");
+    o.error = n["error"].as<std::string>("");
     o.effects = n["effects"].as<std::string>("");
     o.soil_particles = n["soil_particles"].as<int>(0);
     o.wheel_members = n["wheel_members"].as<int>(0);

@@ -212,7 +212,7 @@ bool excluded(const YamlNode& where, const Overrides& run, const SceneFile& scen
     const std::size_t k = index++;
     bool all = true;
     for (const auto& [path, value] : dotted_layer(entry)) {
-      const auto mine = std::find_if(run.begin(), run.end(), [&](const auto& kv) { return kv.first == path; });
+      const auto mine = std::find_if(run.begin(), run.end(), [&key = path](const auto& kv) { return kv.first == key; });
       if (mine == run.end() || mine->second.is_null()) {
         all = false;
       } else if (const auto resolved = field(scene, path)) {

@@ -87,15 +87,17 @@ int count(const std::string& db_path, const std::string& sql) {
 }
 
 // Waits (up to a minute) until some run of the campaign in dir has written a checkpoint.
-bool wait_for_checkpoint(const std::string& dir) {
+// The run folder of the first run to write a checkpoint ("" after a minute without one).
+std::string checkpointed_run(const std::string& dir) {
   for (int i = 0; i < 1200; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     if (!fs::exists(dir + "/work/runs")) continue;
     for (const auto& e : fs::recursive_directory_iterator(dir + "/work/runs"))
-      if (e.path().filename() == "checkpoint.h5") return true;
+      if (e.path().filename() == "checkpoint.h5") return e.path().parent_path().string();
   }
-  return false;
+  return "";
 }
+bool wait_for_checkpoint(const std::string& dir) { return !checkpointed_run(dir).empty(); }
 
 // Every metric of campaign a equals campaign b's, bit for bit.
 void same_metrics(const std::string& db_a, const std::string& db_b) {
@@ -189,8 +191,11 @@ TEST_CASE("a campaign killed with SIGKILL resumes inside its runs and matches an
   fs::remove_all(c);
   fs::create_directories(c);
   const pid_t coordinator_c = start(run_args(study, c), c + "/out.txt");
-  REQUIRE(wait_for_checkpoint(c));
-  const std::vector<pid_t> workers = worker_pids(c + "/work");
+  // the worker of the run that has a checkpoint (another may not have one yet: under
+  // load it would then rerun from the start, and the test would say nothing)
+  const std::string checkpointed = checkpointed_run(c);
+  REQUIRE(!checkpointed.empty());
+  const std::vector<pid_t> workers = worker_pids(checkpointed);
   REQUIRE(!workers.empty());
   kill(workers.front(), SIGKILL);
   CHECK(wait_exit(coordinator_c) == 0);
