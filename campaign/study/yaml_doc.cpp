@@ -1,6 +1,7 @@
 #include "study/yaml_doc.hpp"
 
 #include <fmt/format.h>
+#include <yaml-cpp/eventhandler.h>
 
 #include <algorithm>
 #include <fstream>
@@ -224,6 +225,33 @@ void check_document(const std::string& file, const YAML::Node& node, const std::
   }
 }
 
+// Where each document of a stream starts: yaml-cpp's LoadAll loops for ever on some
+// malformed streams ("!2," yields empty documents without end, found by fuzzing), so
+// the documents are counted here, up to kMaxDocuments, and only the first is built.
+constexpr std::size_t kMaxDocuments = 1000;
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+std::vector<YAML::Mark> document_starts(const std::string& text) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts handler;
+  while (handler.starts.size() <= kMaxDocuments && parser.HandleNextDocument(handler)) {
+  }
+  return handler.starts;
+}
+
 // Line and column of byte `offset` of `text`, 1-based.
 std::pair<int, int> position_of(std::string_view text, std::size_t offset) {
   int line = 1, column = 1;
@@ -247,20 +275,22 @@ YamlDoc load_yaml_string(std::string_view text, std::string virtual_name) {
     const auto [line, column] = position_of(text, nul);
     throw YamlError(*file, line, column, "not a text file: a NUL byte (binary data, or UTF-16/32 text)");
   }
-  std::vector<YAML::Node> documents;
+  const std::string owned(text);
+  YAML::Node document;
   try {
-    documents = YAML::LoadAll(std::string(text));
+    const std::vector<YAML::Mark> starts = document_starts(owned);
+    if (starts.size() > kMaxDocuments)  // no file has that many: the parser is stuck
+      throw located(*file, starts[0], "malformed YAML: the parser makes no progress here (a stray ',' or tag?)");
+    if (starts.size() > 1)
+      throw located(*file, starts[1], fmt::format("expected one YAML document, found {}", starts.size()));
+    if (starts.empty()) return YamlDoc(YamlNode(YAML::Node(), file, "", YAML::Mark()));
+    document = YAML::Load(owned);
   } catch (const YAML::Exception& e) {  // ParserException and friends carry a mark
     throw located(*file, e.mark, e.msg);
   }
-  if (documents.size() > 1) {
-    throw located(*file, documents[1].Mark(),
-                  fmt::format("expected one YAML document, found {}", documents.size()));
-  }
-  if (documents.empty()) return YamlDoc(YamlNode(YAML::Node(), file, "", YAML::Mark()));
   std::size_t visited = 0;
-  check_document(*file, documents[0], "", visited, 0);
-  return YamlDoc(YamlNode(documents[0], file, "", documents[0].Mark()));
+  check_document(*file, document, "", visited, 0);
+  return YamlDoc(YamlNode(document, file, "", document.Mark()));
 }
 
 YamlDoc load_yaml_file(const std::filesystem::path& path) {

@@ -140,6 +140,14 @@ TEST_CASE("check_keys rejects an unknown key at its own line, listing the allowe
   CHECK_NOTHROW(smoke.check_keys({"duration", "seed", "amplitud"}));
 }
 
+TEST_CASE("a stream on which yaml-cpp's LoadAll never ends is refused at once (found by fuzzing)", "[yaml]") {
+  for (const char* text : {"!2,", ",input: # "}) {
+    INFO(text);
+    CHECK_THAT(yaml_error_from([&] { (void)load_yaml_string(text, "stuck.yaml"); }).what(),
+               Contains("stuck.yaml:1:") && Contains("no progress"));
+  }
+}
+
 TEST_CASE("a duplicated key, which yaml-cpp accepts, is refused when the document is read", "[yaml]") {
   CHECK(std::string(yaml_error_from([&] {
                       (void)load_yaml_string("slip: 0.1\nload: 3\nslip: 0.2\n", "dup.yaml");
