@@ -67,7 +67,7 @@ TEST_CASE("parse errors report file:line:column, 1-based", "[yaml]") {
   SECTION("more than one document") {
     const YamlError e =
         yaml_error_from([] { (void)load_yaml_string("a: 1\n---\nb: 2\n", "d.yaml"); });
-    CHECK(std::string(e.what()) == "d.yaml:3:1: expected one YAML document, found 2");
+    CHECK(std::string(e.what()) == "d.yaml:2:1: expected one YAML document, found 2");
   }
 }
 

@@ -82,6 +82,7 @@ TEST_CASE("any change to a sealed file is found before HDF5 reads it", "[io][sea
 TEST_CASE("an atomic file appears whole on commit, or not at all", "[io][atomic]") {
   const fs::path path = tmp("atomic.txt");
   fs::remove(path);
+  for (int n = 1; n <= 10; ++n) fs::remove(path.string() + ".damaged." + std::to_string(n));  // an earlier run's
   {
     wheelsoil::AtomicFile out(path);
     std::ofstream(out.temp_path()) << "half";
