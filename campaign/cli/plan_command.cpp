@@ -14,6 +14,7 @@
 #include "report/table.hpp"
 #include "run/run_scene.hpp"
 #include "store/campaign_store.hpp"
+#include "store/database_file.hpp"
 
 namespace campaign {
 
@@ -31,7 +32,7 @@ int plan(const PlanOptions& o, const CliStreams& io) {
   std::map<std::string, std::string> statuses;
   CostModel model;
   if (std::filesystem::exists(o.db)) {
-    SqliteDb db = SqliteDb::open(o.db, OpenMode::ReadOnly);
+    SqliteDb db = open_database_for_reading(o.db);
     statuses = run_statuses(db);
     model = measured_cost_model(db);
   }

@@ -7,6 +7,7 @@
 
 #include "cli/app.hpp"
 #include "cli/commands.hpp"
+#include "cli/exit_codes.hpp"
 #include "report/html/study_report.hpp"
 #include "store/campaign_store.hpp"
 
@@ -18,17 +19,18 @@ struct ReportCommandOptions {
   std::string study, preset, db = kDefaultDatabase, out, work_dir = ".campaign", gnuplot = "gnuplot";
 };
 
-// Exit codes (README): 0 written; 2 bad input, a refused --out, or a figure gnuplot
-// could not draw (the page is written, naming it); 3 no runs of the study in the database.
+// Exit codes (cli/exit_codes.hpp): bad input for a refused study, database or --out, or a figure
+// gnuplot could not draw (the page is written, naming it); missing results when the
+// database has no runs of the study.
 int write_report(ReportCommandOptions o, const CliStreams& io) {
   if (!std::filesystem::exists(o.db)) {
     fmt::print(io.err, "campaign report: no database {} (pass --db)\n", o.db);
-    return 2;
+    return kExitBadInput;
   }
   std::optional<Study> file;
   std::string name = o.study;
   if (std::filesystem::is_regular_file(o.study)) {
-    if (!(file = load_study_or_report("report", o.study, o.preset, io.err))) return 2;
+    if (!(file = load_study_or_report("report", o.study, o.preset, io.err))) return kExitBadInput;
     name = file->name;
     o.preset = file->preset;
   } else if (o.preset.empty()) {
@@ -41,7 +43,7 @@ int write_report(ReportCommandOptions o, const CliStreams& io) {
   options.gnuplot = o.gnuplot;
   options.inputs = {name, o.preset, {}, o.work_dir, version_line(),
                     fmt::format("campaign report {} --preset {} --db {} --out {}", o.study, o.preset, o.db, o.out)};
-  if (!prepare_report_or_report("report", file ? &*file : nullptr, options, io.err)) return 2;
+  if (!prepare_report_or_report("report", file ? &*file : nullptr, options, io.err)) return kExitBadInput;
   try {
     html::StudyReport report(options);
     const html::WrittenReport written = report.write();
@@ -51,10 +53,10 @@ int write_report(ReportCommandOptions o, const CliStreams& io) {
     return written.failed_figures.empty() ? 0 : 2;
   } catch (const html::NoRuns& e) {
     fmt::print(io.err, "campaign report: {}; no report written\n", e.what());
-    return 3;
+    return kExitMissingResults;
   } catch (const std::exception& e) {
     fmt::print(io.err, "campaign report: {}\n", e.what());
-    return 2;
+    return kExitBadInput;
   }
 }
 

@@ -21,3 +21,5 @@ wheelsoil_add_test(test_campaign_report LABEL campaign SOURCES test_campaign_rep
 # The report in headless chromium (label browser: ctest --preset browser; chromium from
 # WHEELSOIL_WITH_BROWSER=1 scripts/install-deps.sh, as .ci/run installs it).
 wheelsoil_add_test(test_report_browser LABEL browser SOURCES test_report_browser.cpp LIBS campaign_core)
+# Damaged, edited and foreign cached files: named, moved aside, rebuilt or rerun.
+wheelsoil_add_test(test_integrity LABEL campaign SOURCES test_integrity.cpp LIBS campaign_core)

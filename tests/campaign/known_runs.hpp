@@ -45,7 +45,7 @@ inline const char* kLadderStudy = R"(study: ladder
 scene:
   experiment: rough_drive
   wheel: {type: mer}
-  bed: {width: 0.2 m, length: 0.5 m, depth: 0.04 m}
+  bed: {width: 0.2 m, length: 0.5 m, depth: 0.08 m}
   drive: {slip: 0.3, hold: 3 s, dt_fraction: 0.45}
 matrix:
   - rows: [{bed.grain_scale: 1}, {bed.grain_scale: 2}, {bed.grain_scale: 4}]

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "cli/exit_codes.hpp"
 #include "cli_runner.hpp"
 #include "known_runs.hpp"
 #include "store/campaign_store.hpp"
@@ -188,18 +189,18 @@ TEST_CASE("campaign plot names the runs a figure lacks and draws nothing", "[plo
   fs::remove_all(out);
   const test_cli::Result r =
       test_cli::run({"plot", rough, "--figure", "percent-change-torque", "--db", db, "--out", out.string()});
-  CHECK(r.code == 3);
+  CHECK(r.code == campaign::kExitMissingResults);
   CHECK_THAT(r.err, Contains("10 run(s) of plot_rough preset base are not done"));
   CHECK_THAT(r.err, Contains(study.runs.front().id));
   CHECK_FALSE(fs::exists(out / "percent-change-torque.png"));
 
   const test_cli::Result all = test_cli::run({"plot", rough, "--db", db, "--out", out.string()});
-  CHECK(all.code == 3);
+  CHECK(all.code == campaign::kExitMissingResults);
   CHECK_THAT(all.out, Contains("skipped wheel-path"));
   CHECK_THAT(all.err, Contains("no figure of plot_rough preset base has its data"));
 
   const test_cli::Result digging = test_cli::run({"plot", rough, "--figure", "digging", "--db", db});
-  CHECK(digging.code == 3);
+  CHECK(digging.code == campaign::kExitMissingResults);
   CHECK_THAT(digging.err, Contains("digging does not apply"));
 }
 
@@ -280,6 +281,6 @@ TEST_CASE("export and plot accuracy-cost: cost and means per level against the f
   check_svg(out / "accuracy-cost.svg");
   const std::string data = read(out / "accuracy-cost.dat");
   CHECK_THAT(data, Contains("# flat, slip 0.30"));
-  CHECK_THAT(data, Contains("0.333333333 3 0.640312424 2 0.141421356 0 1.41421356 4 0.04\n"));
-  CHECK_THAT(data, Contains("1 0 0 0 0 0 0 1 0.04\n"));  // the finest
+  CHECK_THAT(data, Contains("0.333333333 3 0.640312424 2 0.141421356 0 1.41421356 4 0.08\n"));
+  CHECK_THAT(data, Contains("1 0 0 0 0 0 0 1 0.08\n"));  // the finest
 }

@@ -11,8 +11,8 @@
 #include <set>
 #include <sstream>
 
+#include "cli/exit_codes.hpp"
 #include "cli_runner.hpp"
-#include "report/atomic_file.hpp"
 #include "report/html/inline_svg.hpp"
 #include "report_fixture.hpp"
 
@@ -274,13 +274,13 @@ TEST_CASE("campaign report: no runs, no database and a bad --out are refused wit
   const report_fixture::Files f = report_fixture::make("report_refuse");
   const std::string db_bytes = read(f.db), study_bytes = read(f.study);
 
-  // a study the database has never seen: a clear message, exit 3, nothing written
+  // a study the database has never seen: a clear message, missing results, nothing written
   const fs::path other = f.dir / "other.yaml";
   std::ofstream(other) << "study: never_run\nscene:\n  experiment: slip_drive\n  wheel: {type: ding}\n"
                            "  drive: {slip: 0.1}\n";
   const fs::path none = f.dir / "none.html";
   const test_cli::Result empty = test_cli::run({"report", other.string(), "--db", f.db.string(), "--out", none.string()});
-  CHECK(empty.code == 3);
+  CHECK(empty.code == campaign::kExitMissingResults);
   CHECK_THAT(empty.err, Contains("study never_run preset base has no runs in " + f.db.string()));
   CHECK_THAT(empty.err, Contains("no report written"));
   CHECK_FALSE(fs::exists(none));
@@ -362,19 +362,4 @@ TEST_CASE("inline_svg: prolog dropped, ids and references prefixed, empty groups
   CHECK(out.size() > 0);
   CHECK(out.substr(out.size() - 6) == "</svg>");
   CHECK_THROWS_WITH(campaign::html::inline_svg("<html></html>", "x", "y"), Contains("not an SVG image"));
-}
-
-TEST_CASE("write_file_atomically replaces a file whole and leaves nothing behind", "[report]") {
-  const fs::path dir = fs::path(WHEELSOIL_TEST_TMP) / "atomic_file";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const fs::path file = dir / "page.html";
-  campaign::write_file_atomically(file, "first\n");
-  campaign::write_file_atomically(file, "second\n");
-  CHECK(read(file) == "second\n");
-  int entries = 0;
-  for (const auto& e : fs::directory_iterator(dir)) entries += e.exists() ? 1 : 0;
-  CHECK(entries == 1);
-  CHECK_THROWS_WITH(campaign::write_file_atomically(dir / "missing" / "x.html", "x"),
-                    Contains("cannot create " + (dir / "missing").string()));
 }

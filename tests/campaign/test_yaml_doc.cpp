@@ -67,7 +67,7 @@ TEST_CASE("parse errors report file:line:column, 1-based", "[yaml]") {
   SECTION("more than one document") {
     const YamlError e =
         yaml_error_from([] { (void)load_yaml_string("a: 1\n---\nb: 2\n", "d.yaml"); });
-    CHECK(std::string(e.what()) == "d.yaml:3:1: expected one YAML document, found 2");
+    CHECK(std::string(e.what()) == "d.yaml:2:1: expected one YAML document, found 2");
   }
 }
 
@@ -140,12 +140,24 @@ TEST_CASE("check_keys rejects an unknown key at its own line, listing the allowe
   CHECK_NOTHROW(smoke.check_keys({"duration", "seed", "amplitud"}));
 }
 
-TEST_CASE("check_keys rejects a duplicated key, which yaml-cpp accepts", "[yaml]") {
-  const auto doc = load_yaml_string("slip: 0.1\nload: 3\nslip: 0.2\n", "dup.yaml");
+TEST_CASE("a stream on which yaml-cpp's LoadAll never ends is refused at once (found by fuzzing)", "[yaml]") {
+  for (const char* text : {"!2,", ",input: # "}) {
+    INFO(text);
+    CHECK_THAT(yaml_error_from([&] { (void)load_yaml_string(text, "stuck.yaml"); }).what(),
+               Contains("stuck.yaml:1:") && Contains("no progress"));
+  }
+}
+
+TEST_CASE("a duplicated key, which yaml-cpp accepts, is refused when the document is read", "[yaml]") {
   CHECK(std::string(yaml_error_from([&] {
-                      doc.root().check_keys({"slip", "load"});
+                      (void)load_yaml_string("slip: 0.1\nload: 3\nslip: 0.2\n", "dup.yaml");
                     }).what()) ==
         "dup.yaml:3:1: duplicate key 'slip' in the top level (first at line 1)");
+  // at any depth, with its path
+  CHECK(std::string(yaml_error_from([&] {
+                      (void)load_yaml_string("drive:\n  dt: 1\n  dt: 2\n", "deep.yaml");
+                    }).what()) ==
+        "deep.yaml:3:3: duplicate key 'dt' in 'drive' (first at line 2)");
 }
 
 TEST_CASE("callers can raise their own errors located at a node", "[yaml]") {

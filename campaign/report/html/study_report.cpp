@@ -4,8 +4,9 @@
 
 #include <fstream>
 
-#include "report/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 #include "report/html/report_page.hpp"
+#include "store/database_file.hpp"
 
 namespace campaign::html {
 
@@ -50,7 +51,7 @@ std::string refuse_report_target(const std::filesystem::path& out, const std::fi
 StudyReport::StudyReport(ReportOptions options) : o_(std::move(options)), figures_(o_.gnuplot) {}
 
 WrittenReport StudyReport::write() {
-  SqliteDb db = SqliteDb::open(o_.db, OpenMode::ReadOnly);
+  SqliteDb db = open_database_for_reading(o_.db);
   const ReportModel model = read_report_model(db, o_.inputs);
   const StudyFigures& study = figures_.study_figures(db, model);
   WrittenReport written;
@@ -65,7 +66,7 @@ WrittenReport StudyReport::write() {
     if (!f.drawn && r.has_series) written.failed_figures.push_back("run-series of " + r.id + ": " + f.why);
     runs.push_back(&f);
   }
-  write_file_atomically(o_.out, report_page(model, study, runs));
+  wheelsoil::write_file_atomically(o_.out, report_page(model, study, runs));
   return written;
 }
 
