@@ -1,6 +1,7 @@
 # campaign_core: studies, store, runner, reports; the `campaign` executable is a thin main over it.
 add_library(campaign_core STATIC
   cli/app.cpp
+  cli/cancel_command.cpp
   cli/export_command.cpp
   cli/plan_command.cpp
   cli/plot_command.cpp
@@ -20,11 +21,23 @@ add_library(campaign_core STATIC
   report/accuracy_cost.cpp
   report/table.cpp
   run/coordinator.cpp
+  run/coordinator_lock.cpp
+  run/cost_model.cpp
+  run/ingest.cpp
+  run/local_executor.cpp
   run/outcome.cpp
+  run/progress_line.cpp
   run/run_scene.cpp
+  run/run_status.cpp
+  run/slurm_client.cpp
+  run/slurm_executor.cpp
+  run/slurm_jobs.cpp
+  run/subprocess.cpp
+  run/work_plan.cpp
   scene/scene_file.cpp
   store/campaign_store.cpp
   store/schema.cpp
+  store/scheduler_jobs.cpp
   store/series_samples.cpp
   store/sqlite_db.cpp
   study/study.cpp

@@ -15,9 +15,10 @@ namespace campaign {
 namespace {
 
 // One entry per subcommand file, in the order `campaign --help` lists them.
-constexpr std::array<SubcommandFactory, 8> kSubcommands{
+constexpr std::array<SubcommandFactory, 9> kSubcommands{
     &add_plan_command,   &add_run_command,  &add_status_command,  &add_query_command,
-    &add_export_command, &add_plot_command, &add_run_one_command, &add_worker_command};
+    &add_export_command, &add_plot_command, &add_run_one_command, &add_worker_command,
+    &add_cancel_command};
 
 }  // namespace
 

@@ -17,6 +17,7 @@ Subcommand add_export_command(CLI::App& parent, const CliStreams& streams);
 Subcommand add_plot_command(CLI::App& parent, const CliStreams& streams);
 Subcommand add_run_one_command(CLI::App& parent, const CliStreams& streams);
 Subcommand add_worker_command(CLI::App& parent, const CliStreams& streams);
+Subcommand add_cancel_command(CLI::App& parent, const CliStreams& streams);
 
 // The study of `file` at `preset` ("" for its default preset), or nothing after
 // printing "campaign <command>: file:line:column: ..." on err.
@@ -28,6 +29,10 @@ std::optional<Study> load_study_or_report(const std::string& command, const std:
 // a bad file on err.
 std::optional<std::string> study_name_or_report(const std::string& command, const std::string& study,
                                                 std::string& preset, std::ostream& err);
+
+struct SlurmSettings;
+// The sbatch pass-through options of `campaign run` and `campaign plan --executor slurm`.
+void add_slurm_options(CLI::App& cmd, SlurmSettings& settings);
 
 // --db with its default (campaign.db in the working folder), for every command that reads it.
 void add_store_options(CLI::App& cmd, std::string& db);

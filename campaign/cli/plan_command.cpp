@@ -12,7 +12,11 @@
 #include "cli/app.hpp"
 #include "cli/commands.hpp"
 #include "report/table.hpp"
+#include "run/cost_model.hpp"
 #include "run/run_scene.hpp"
+#include "run/slurm_client.hpp"
+#include "run/slurm_jobs.hpp"
+#include "run/work_plan.hpp"
 #include "store/campaign_store.hpp"
 
 namespace campaign {
@@ -22,66 +26,82 @@ namespace {
 struct PlanOptions {
   std::string study, preset, db = kDefaultDatabase, work_dir = ".campaign";
   int jobs = 0;
+  std::string executor = "local";
+  int threads = 1;                // slurm: threads per run
+  int nodes = 1, cores_per_node = 0;  // slurm: the projection's cluster (0: this machine's cores)
+  SlurmSettings slurm;
 };
 
-// Soil spheres the bed should hold: its volume at the solid fraction our beds
-// reach (0.57, results/beds_and_wheels.md) over the mean volume of a grain with
-// diameters uniform in [a, b] (E[d^3] = (b^4 - a^4) / (4 (b - a))).
-double estimated_spheres(const SceneFile& s) {
-  const double a = s.block.min_diameter, b = s.block.max_diameter;
-  const double d3 = b > a ? (b * b * b * b - a * a * a * a) / (4 * (b - a)) : a * a * a;
-  return 0.57 * s.bed.width * s.bed.length * s.bed.depth / (M_PI / 6 * d3);
+// Wall seconds for runs of the given walls on `slots` parallel slots, longest first,
+// each to the slot that frees first (LPT list scheduling).
+double packed_wall(std::vector<double> walls, int slots) {
+  std::sort(walls.rbegin(), walls.rend());
+  std::vector<double> ends(static_cast<size_t>(std::max(1, slots)), 0.0);
+  for (double w : walls) *std::min_element(ends.begin(), ends.end()) += w;
+  return *std::max_element(ends.begin(), ends.end());
 }
 
-// Core-seconds per step of a run with N soil spheres, c N^alpha: fitted by least
-// squares in log-log to the done runs in the database (their CPU seconds, or wall x
-// threads for runs recorded before CPU time was), so that the wheel's fixed share of
-// a small run and the cache misses of a large one are both in the measured scaling.
-// Fewer than 3 runs (or too narrow a range of N to fit a slope): alpha = 1 and c from
-// their mean rate; none: 5e6 sphere-steps per core-second (results/reduced_runs.md).
-struct CostModel {
-  double c = 1.0 / 5e6, alpha = 1.0;
-  std::string source = "no runs measured yet: assumed 5e6 sphere-steps per core-second";
-  double core_seconds_per_step(double spheres) const { return c * std::pow(spheres, alpha); }
-};
-
-CostModel measured_cost_model(const std::string& db_path) {
-  CostModel m;
-  if (!std::filesystem::exists(db_path)) return m;
-  SqliteDb db = SqliteDb::open(db_path, OpenMode::ReadOnly);
-  Statement q = db.prepare(
-      "SELECT r.soil_particles, COALESCE(NULLIF(r.cpu_seconds, 0), r.wall_seconds * r.threads) / (r.simulated_time / p.value) "
-      "FROM runs r JOIN run_params p ON p.run_id = r.id AND p.name = 'drive.dt' "
-      "WHERE r.status = 'done' AND r.wall_seconds > 0 AND r.soil_particles > 0 AND r.resumed_from_step = 0");
-  std::vector<double> x, y;  // log N, log core-seconds per step
-  for (Statement& row : q.rows()) {
-    x.push_back(std::log(row.column_double(0)));
-    y.push_back(std::log(row.column_double(1)));
+// What `campaign run --executor slurm` would submit for the runs not done, without submitting.
+void print_slurm_plan(const Study& study, const PlanOptions& o, const CostModel& model,
+                      const std::map<std::string, RunStatus>& statuses, std::ostream& out) {
+  std::vector<size_t> todo;
+  for (size_t i = 0; i < study.runs.size(); ++i) {
+    const auto it = statuses.find(study.runs[i].id);
+    // done runs and those a scheduler already holds are not submitted again
+    if (it == statuses.end() || (it->second != RunStatus::kDone && !in_flight(it->second)))
+      todo.push_back(i);
   }
-  const double n = static_cast<double>(x.size());
-  if (x.empty()) return m;
-  const double mx = std::accumulate(x.begin(), x.end(), 0.0) / n, my = std::accumulate(y.begin(), y.end(), 0.0) / n;
-  double sxx = 0, sxy = 0;
-  for (size_t k = 0; k < x.size(); ++k) {
-    sxx += (x[k] - mx) * (x[k] - mx);
-    sxy += (x[k] - mx) * (y[k] - my);
+  SlurmSettings s = o.slurm;
+  s.threads = std::max(1, o.threads);
+  s.work_dir = std::filesystem::absolute(o.work_dir);
+  s.executable = s.work_dir / "bin" / "campaign-<content hash>";
+  int max_array = 1001;
+  std::optional<int> partition_max;
+  std::string cluster = "no SLURM here: SLURM's default MaxArraySize 1001, no partition limit";
+  try {
+    SlurmClient::require_tools();
+    const SlurmClient client;
+    max_array = client.max_array_size();
+    partition_max = client.partition_max_minutes(s.partition);
+    cluster = fmt::format("from this cluster: MaxArraySize {}, partition MaxTime {}", max_array,
+                          partition_max ? fmt::format("{} min", *partition_max) : std::string("unlimited"));
+  } catch (const SlurmError&) {
   }
-  const bool fit = x.size() >= 3 && sxx / n > 0.25;  // N spread over more than a factor ~1.6
-  m.alpha = fit ? sxy / sxx : 1.0;
-  m.c = std::exp(my - m.alpha * mx);
-  double scatter = 0;
-  for (size_t k = 0; k < x.size(); ++k) scatter += std::pow(y[k] - std::log(m.c) - m.alpha * x[k], 2);
-  m.source = fmt::format("measured on {} done runs in {}: core-s per step = {:.3g} N^{:.2f}, scatter ×{:.2f}",
-                         x.size(), db_path, m.c, m.alpha, std::exp(std::sqrt(scatter / n)));
-  return m;
+  const WorkPlan plan = plan_work(study, todo, s.work_dir / "beds");
+  const std::vector<SlurmJobSpec> jobs = slurm_jobs(study, plan, s, model, max_array, partition_max, "<stamp>");
+  fmt::print(out, "\n--executor slurm would submit {} job(s) for {} run(s) ({}):\n", jobs.size(), todo.size(), cluster);
+  int beds = 0, arrays = 0;
+  std::vector<double> walls;
+  for (size_t k = 0; k < jobs.size(); ++k) {
+    const SlurmJobSpec& j = jobs[k];
+    const bool bed = j.kind == SlurmJobSpec::Kind::kBed;
+    (bed ? beds : arrays) += 1;
+    fmt::print(out, "  job {}: {} {}: {}; --time {} ({})\n", k + 1, bed ? "bed" : "array", j.name,
+               bed ? "builds bed " + j.bed_key
+                   : fmt::format("{} task(s){}", j.runs.size(),
+                                 j.after >= 0 ? fmt::format(", after job {}", j.after + 1) : ", bed cached"),
+               j.time, j.time_rule);
+    fmt::print(out, "    {}\n", sbatch_command_line(j, j.after >= 0 ? fmt::format("<job {}>", j.after + 1) : ""));
+    if (!bed)
+      for (size_t i : j.runs) walls.push_back(model.core_seconds(study.runs[i].scene) / s.threads);
+  }
+  double core_seconds = 0;
+  for (double w : walls) core_seconds += w * s.threads;
+  const int cores = o.cores_per_node > 0 ? o.cores_per_node : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int slots = std::max(1, o.nodes * (cores / s.threads));
+  fmt::print(out, "{} bed job(s), {} array(s) of {} task(s), {} thread(s) each; estimated {:.1f} core-hours of runs "
+                  "(beds not included), about {:.1f} h of wall time on {} node(s) of {} cores ({} runs at once), the "
+                  "longest run {:.1f} h\n",
+             beds, arrays, walls.size(), s.threads, core_seconds / 3600, packed_wall(walls, slots) / 3600, o.nodes,
+             cores, slots, walls.empty() ? 0.0 : *std::max_element(walls.begin(), walls.end()) / 3600);
 }
 
-std::map<std::string, std::string> stored_statuses(const std::string& db_path) {
-  std::map<std::string, std::string> out;
+std::map<std::string, RunStatus> stored_statuses(const std::string& db_path) {
+  std::map<std::string, RunStatus> out;
   if (!std::filesystem::exists(db_path)) return out;
   SqliteDb db = SqliteDb::open(db_path, OpenMode::ReadOnly);
   Statement q = db.prepare("SELECT id, status FROM runs");
-  for (Statement& row : q.rows()) out[row.column_text(0)] = row.column_text(1);
+  for (Statement& row : q.rows()) out[row.column_text(0)] = parse_run_status(row.column_text(1));
   return out;
 }
 
@@ -97,12 +117,12 @@ int plan(const PlanOptions& o, const CliStreams& io) {
   int done = 0;
   for (const StudyRun& r : study.runs) {
     const auto it = statuses.find(r.id);
-    const std::string status = it == statuses.end() ? "new" : it->second;
+    const std::string status = it == statuses.end() ? "new" : std::string(status_text(it->second));
     const terra::WheelTestParams& d = r.scene.drive;
-    const double sim = d.rest_time + d.ramp_time + d.hold_time, steps = sim / d.dt;
+    const double sim = scheduled_time(r.scene), steps = sim / d.dt;
     const double spheres = estimated_spheres(r.scene);
-    const double cost = model.core_seconds_per_step(spheres) * steps;
-    if (status == "done") ++done;
+    const double cost = model.core_seconds(r.scene);
+    if (it != statuses.end() && it->second == RunStatus::kDone) ++done;
     else core_seconds += cost;
     t.rows.push_back({r.id, status, r.bed_key.substr(0, 8), fmt::format("{:.2f}", sim), fmt::format("{:.0f}", steps),
                       fmt::format("{:.0f}", spheres), fmt::format("{:.3f}", cost / 3600), r.label});
@@ -127,6 +147,7 @@ int plan(const PlanOptions& o, const CliStreams& io) {
              bed_list.size(), cached, beds.string(), bed_list.size() - cached, core_seconds / 3600,
              core_seconds / std::max(1, std::min(jobs, static_cast<int>(study.runs.size()) - done)) / 60, jobs,
              model.source);
+  if (o.executor == "slurm") print_slurm_plan(study, o, model, statuses, io.out);
   return 0;
 }
 
@@ -141,6 +162,12 @@ Subcommand add_plan_command(CLI::App& parent, const CliStreams& streams) {
   cmd->add_option("-j,--jobs", o->jobs, "workers to estimate the wall time for (default: cores)");
   add_store_options(*cmd, o->db);
   cmd->add_option("--work-dir", o->work_dir, "folder of the bed cache and runs")->capture_default_str();
+  cmd->add_option("--executor", o->executor, "slurm: also print the jobs and sbatch lines it would submit")
+      ->check(CLI::IsMember({"local", "slurm"}))->capture_default_str();
+  cmd->add_option("-t,--threads", o->threads, "slurm: threads per run (--cpus-per-task)")->capture_default_str();
+  cmd->add_option("--nodes", o->nodes, "slurm: nodes to project the wall time on")->capture_default_str();
+  cmd->add_option("--cores-per-node", o->cores_per_node, "slurm: cores per node (default: this machine's)");
+  add_slurm_options(*cmd, o->slurm);
   return {cmd, [o, &streams]() { return plan(*o, streams); }};
 }
 

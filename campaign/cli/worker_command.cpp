@@ -56,7 +56,7 @@ int run_worker(const WorkerOptions& o, const CliStreams& io) {
   if (lock < 0 || ::flock(lock, LOCK_EX) != 0) throw std::runtime_error("cannot lock " + lock_path);
   const std::filesystem::path outcome_path = std::filesystem::path(o.run_dir) / "outcome.yaml";
   // an earlier worker may have finished this run after its coordinator died: keep that
-  if (std::filesystem::exists(outcome_path) && read_outcome(outcome_path).status == "done") {
+  if (std::filesystem::exists(outcome_path) && read_outcome(outcome_path).status == RunStatus::kDone) {
     log("outcome: done (by an earlier worker; kept)");
     return 0;
   }
@@ -85,20 +85,20 @@ int run_worker(const WorkerOptions& o, const CliStreams& io) {
     outcome = outcome_of(r, s.drive);
     outcome.resumed_from_step = r.resumed_from_step;
     if (r.interrupted) {
-      outcome.status = "interrupted";
+      outcome.status = RunStatus::kInterrupted;
       outcome.error = "stopped by a signal at t = " + std::to_string(r.simulated_time) + " s (checkpoint written)";
     }
     if (s.write_series) outcome.series_file = (std::filesystem::path(o.run_dir) / "series.h5").string();
   } catch (const std::exception& e) {
-    outcome.status = "failed";
+    outcome.status = RunStatus::kFailed;
     outcome.error = e.what();
   }
   outcome.threads = o.threads;
   outcome.cpu_seconds = terra::process_cpu_seconds();  // the whole worker: bed, run and all
   write_outcome(outcome_path, outcome);  // first: the log line below may fail on a dead pipe
   log("tracking: " + outcome.tracking_message);
-  log("outcome: " + outcome.status + (outcome.error.empty() ? "" : ": " + outcome.error));
-  return outcome.status == "done" ? 0 : 3;
+  log("outcome: " + std::string(status_text(outcome.status)) + (outcome.error.empty() ? "" : ": " + outcome.error));
+  return outcome.status == RunStatus::kDone ? 0 : 3;
 }
 
 }  // namespace

@@ -18,7 +18,7 @@ RunOutcome outcome_of(const terra::WheelTestResult& r, const terra::WheelTestPar
   o.git_commit = wheelsoil::kGitCommit;
   char host[256] = {};
   if (gethostname(host, sizeof host - 1) == 0) o.host = host;
-  o.status = r.completed && r.tracking_ok ? "done" : "failed";
+  o.status = r.completed && r.tracking_ok ? RunStatus::kDone : RunStatus::kFailed;
   if (!r.completed) o.error = "stopped at t = " + std::to_string(r.simulated_time) + " s: " + r.status.message;
   else if (!r.tracking_ok) o.error = "controllers did not hold the drive: " + r.tracking_message;
   o.effects = r.effects;
@@ -54,7 +54,7 @@ void write_outcome(const std::filesystem::path& path, const RunOutcome& o) {
   YAML::Emitter e;
   e.SetDoublePrecision(17);
   e << YAML::BeginMap;
-  e << YAML::Key << "status" << YAML::Value << o.status;
+  e << YAML::Key << "status" << YAML::Value << std::string(status_text(o.status));
   e << YAML::Key << "error" << YAML::Value << o.error;
   e << YAML::Key << "effects" << YAML::Value << o.effects;
   e << YAML::Key << "soil_particles" << YAML::Value << o.soil_particles;
@@ -99,7 +99,10 @@ RunOutcome read_outcome(const std::filesystem::path& path) {
   try {
     const YAML::Node n = YAML::LoadFile(path.string());
     RunOutcome o;
-    o.status = n["status"].as<std::string>();
+    o.status = parse_run_status(n["status"].as<std::string>());
+    if (in_flight(o.status) || o.status == RunStatus::kPending)
+      throw std::runtime_error(path.string() + ": an outcome's status is done, failed or interrupted, not " +
+                               n["status"].as<std::string>());
     o.error = n["error"].as<std::string>("");
     o.effects = n["effects"].as<std::string>("");
     o.soil_particles = n["soil_particles"].as<int>(0);
@@ -125,6 +128,8 @@ RunOutcome read_outcome(const std::filesystem::path& path) {
     return o;
   } catch (const YAML::Exception& e) {
     throw std::runtime_error(path.string() + ": malformed outcome file: " + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(path.string() + ": " + e.what());
   }
 }
 

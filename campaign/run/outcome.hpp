@@ -7,12 +7,13 @@
 #include <string>
 #include <vector>
 
+#include "run/run_status.hpp"
 #include "terra/wheel_test.hpp"
 
 namespace campaign {
 
 struct RunOutcome {
-  std::string status;  // "done", "failed" or "interrupted"
+  RunStatus status = RunStatus::kFailed;  // done, failed or interrupted
   std::string error;   // why it failed
   std::string effects;
   int soil_particles = 0, wheel_members = 0, escaped_grains = 0;

@@ -21,11 +21,12 @@ double now_seconds() {
   return duration<double>(system_clock::now().time_since_epoch()).count();
 }
 
-std::vector<RunStatus> read_statuses(Statement& q) {
-  std::vector<RunStatus> out;
+std::vector<StoredRun> read_statuses(Statement& q) {
+  std::vector<StoredRun> out;
   for (Statement& row : q.rows())
-    out.push_back({row.column_text(0), row.column_text(1), row.column_text(2), row.column_text(3),
-                   row.column_double(4), static_cast<int>(row.column_int64(5))});
+    out.push_back({row.column_text(0), row.column_text(1), parse_run_status(row.column_text(2)), row.column_text(3),
+                   row.column_double(4), static_cast<int>(row.column_int64(5)), row.column_text(6),
+                   row.column_text(7)});
   return out;
 }
 
@@ -44,14 +45,14 @@ CampaignStore CampaignStore::open(const std::filesystem::path& path) {
   return CampaignStore(std::move(db));
 }
 
-std::vector<RunStatus> CampaignStore::register_study(const Study& study) {
+std::vector<StoredRun> CampaignStore::register_study(const Study& study) {
   Transaction t(db_);
   Statement s = db_.prepare(
       "INSERT INTO studies(name, file, description, registered_at) VALUES(?,?,?,?) "
       "ON CONFLICT(name) DO UPDATE SET file = excluded.file, description = excluded.description");
   s.bind(1, study.name).bind(2, study.file).bind(3, study.description).bind(4, now_seconds()).run();
   Statement run = db_.prepare(
-      "INSERT INTO runs(id, experiment, bed_key, spec_json, key_text, status) VALUES(?,?,?,?,?,'pending') "
+      "INSERT INTO runs(id, experiment, bed_key, spec_json, key_text, status) VALUES(?,?,?,?,?,?) "
       "ON CONFLICT(id) DO NOTHING");
   Statement member = db_.prepare(
       "INSERT INTO study_runs(study, preset, run_id, label, position) VALUES(?,?,?,?,?) "
@@ -63,7 +64,7 @@ std::vector<RunStatus> CampaignStore::register_study(const Study& study) {
   for (const StudyRun& r : study.runs) {
     run.reset();
     run.bind(1, r.id).bind(2, terra::experiment_name(r.scene.drive.experiment)).bind(3, r.bed_key)
-        .bind(4, spec_json(r.scene)).bind(5, run_key_text(r.scene)).run();
+        .bind(4, spec_json(r.scene)).bind(5, run_key_text(r.scene)).bind(6, status_text(RunStatus::kPending)).run();
     member.reset();
     member.bind(1, study.name).bind(2, study.preset).bind(3, r.id).bind(4, r.label).bind(5, position++).run();
     for (const auto& [name, text] : physics_fields(r.scene)) {
@@ -80,9 +81,10 @@ std::vector<RunStatus> CampaignStore::register_study(const Study& study) {
   return statuses(study.name, study.preset);
 }
 
-std::vector<RunStatus> CampaignStore::statuses(const std::string& study, const std::string& preset) {
+std::vector<StoredRun> CampaignStore::statuses(const std::string& study, const std::string& preset) {
   Statement q = db_.prepare(
-      "SELECT r.id, m.label, r.status, COALESCE(r.error, ''), COALESCE(r.wall_seconds, 0), r.attempts "
+      "SELECT r.id, m.label, r.status, COALESCE(r.error, ''), COALESCE(r.wall_seconds, 0), r.attempts, "
+      "COALESCE(r.executor, ''), COALESCE(r.job_id, '') "
       "FROM study_runs m JOIN runs r ON r.id = m.run_id WHERE m.study = ? AND m.preset = ? ORDER BY m.position");
   q.bind(1, study).bind(2, preset);
   return read_statuses(q);
@@ -104,17 +106,32 @@ bool CampaignStore::has_bed(const std::string& key) {
   return q.step();
 }
 
-void CampaignStore::mark_running(const std::string& id, int threads) {
-  db_.prepare("UPDATE runs SET status = 'running', started_at = ?, host = ?, threads = ?, attempts = attempts + 1, "
-              "error = NULL WHERE id = ?")
-      .bind(1, now_seconds()).bind(2, host_name()).bind(3, threads).bind(4, id).run();
+void CampaignStore::mark_started(const std::string& id, RunStatus status, int threads, const std::string& executor,
+                                 const std::string& job_id) {
+  Statement u = db_.prepare(
+      "UPDATE runs SET status = ?, started_at = ?, host = ?, threads = ?, attempts = attempts + 1, error = NULL, "
+      "executor = ?, job_id = ? WHERE id = ?");
+  u.bind(1, status_text(status)).bind(2, now_seconds());
+  // a scheduler's run: the node is known once the worker reports it in its outcome
+  if (job_id.empty()) u.bind(3, host_name());
+  else u.bind(3, nullptr);
+  u.bind(4, threads).bind(5, executor);
+  if (job_id.empty()) u.bind(6, nullptr);
+  else u.bind(6, job_id);
+  u.bind(7, id).run();
+}
+
+void CampaignStore::mark_running(const std::string& id) {
+  db_.prepare("UPDATE runs SET status = ?, started_at = ? WHERE id = ? AND status = ?")
+      .bind(1, status_text(RunStatus::kRunning)).bind(2, now_seconds()).bind(3, id)
+      .bind(4, status_text(RunStatus::kQueued)).run();
 }
 
 void CampaignStore::record_outcome(const std::string& id, const RunOutcome& o, double attempt_wall) {
   // read before the transaction: a series that cannot be read leaves the run done without
   // samples (plot names it), it does not lose the run
   std::optional<SeriesSamples> samples;
-  if (o.status == "done" && !o.series_file.empty() && std::filesystem::exists(o.series_file)) try {
+  if (o.status == RunStatus::kDone && !o.series_file.empty() && std::filesystem::exists(o.series_file)) try {
       samples = downsample(terra::read_time_series(o.series_file));
     } catch (const std::exception&) {
     }
@@ -138,7 +155,7 @@ void CampaignStore::record_outcome(const std::string& id, const RunOutcome& o, d
       "cpu_seconds = COALESCE(cpu_seconds, 0) + ?, simulated_time = ?, threads = ?, host = ?, engine_version = ?, git_commit = ?, effects = ?, "
       "soil_particles = ?, wheel_members = ?, escaped_grains = ?, window_start = ?, window_end = ?, "
       "tracking_ok = ?, tracking_message = ?, resumed_from_step = ?, series_file = ? WHERE id = ?");
-  u.bind(1, o.status);
+  u.bind(1, status_text(o.status));
   text_or_null(u, 2, o.error);
   u.bind(3, now_seconds()).bind(4, attempt_wall).bind(5, o.cpu_seconds).bind(6, o.simulated_time).bind(7, o.threads);
   text_or_null(u, 8, o.host.empty() ? host_name() : o.host);
@@ -155,19 +172,19 @@ void CampaignStore::record_outcome(const std::string& id, const RunOutcome& o, d
 std::vector<std::string> runs_not_done(SqliteDb& db, const std::string& study, const std::string& preset) {
   Statement q = db.prepare(
       "SELECT r.id, m.label, r.status FROM study_runs m JOIN runs r ON r.id = m.run_id "
-      "WHERE m.study = ? AND m.preset = ? AND r.status != 'done' ORDER BY m.position");
-  q.bind(1, study).bind(2, preset);
+      "WHERE m.study = ? AND m.preset = ? AND r.status != ? ORDER BY m.position");
+  q.bind(1, study).bind(2, preset).bind(3, status_text(RunStatus::kDone));
   std::vector<std::string> out;
   for (Statement& row : q.rows())
     out.push_back(fmt::format("{} ({}, {})", row.column_text(0), row.column_text(1), row.column_text(2)));
   return out;
 }
 
-void CampaignStore::record_failure(const std::string& id, const std::string& status, const std::string& error,
+void CampaignStore::record_failure(const std::string& id, RunStatus status, const std::string& error,
                                    double attempt_wall, double attempt_cpu) {
   db_.prepare("UPDATE runs SET status = ?, error = ?, finished_at = ?, wall_seconds = COALESCE(wall_seconds, 0) + ?, "
               "cpu_seconds = COALESCE(cpu_seconds, 0) + ? WHERE id = ?")
-      .bind(1, status).bind(2, error).bind(3, now_seconds()).bind(4, attempt_wall).bind(5, attempt_cpu).bind(6, id).run();
+      .bind(1, status_text(status)).bind(2, error).bind(3, now_seconds()).bind(4, attempt_wall).bind(5, attempt_cpu).bind(6, id).run();
 }
 
 }  // namespace campaign

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "run/outcome.hpp"
+#include "run/run_status.hpp"
 #include "store/sqlite_db.hpp"
 #include "study/study.hpp"
 #include "terra/soil_bed.hpp"
@@ -18,10 +19,14 @@ namespace campaign {
 
 inline constexpr const char* kDefaultDatabase = "campaign.db";
 
-struct RunStatus {
-  std::string id, label, status, error;
+// A run of a study as the database has it.
+struct StoredRun {
+  std::string id, label;
+  RunStatus status = RunStatus::kPending;
+  std::string error;
   double wall_seconds = 0.0;
   int attempts = 0;
+  std::string executor, job_id;  // who has (or last had) it; the scheduler's id of its last attempt
 };
 
 class CampaignStore {
@@ -31,20 +36,25 @@ class CampaignStore {
 
   // Records the study, its preset's runs (new ones as 'pending'; existing runs keep
   // their status) and their parameters. Returns the status of every run of the preset.
-  std::vector<RunStatus> register_study(const Study& study);
-  std::vector<RunStatus> statuses(const std::string& study, const std::string& preset);
+  std::vector<StoredRun> register_study(const Study& study);
+  std::vector<StoredRun> statuses(const std::string& study, const std::string& preset);
 
   void record_bed(const std::string& key, const std::string& key_text, const std::string& file,
                   const terra::BedFigures& figures);
   bool has_bed(const std::string& key);
 
-  void mark_running(const std::string& id, int threads);
+  // An attempt starts: a local worker on it (job_id empty), or a scheduler job that
+  // holds it (status queued until the scheduler runs it).
+  void mark_started(const std::string& id, RunStatus status, int threads, const std::string& executor,
+                    const std::string& job_id = "");
+  // A queued run's job was seen running.
+  void mark_running(const std::string& id);
   // "Done" is the run's metrics and its status committed together, or nothing.
   // attempt_wall: this attempt's wall seconds, added to the run's total (so is the
   // outcome's CPU time).
   void record_outcome(const std::string& id, const RunOutcome& outcome, double attempt_wall);
   // attempt_cpu: the worker's CPU seconds when it reported them (0 when it died first)
-  void record_failure(const std::string& id, const std::string& status, const std::string& error,
+  void record_failure(const std::string& id, RunStatus status, const std::string& error,
                       double attempt_wall, double attempt_cpu = 0.0);
 
   SqliteDb& db() { return db_; }

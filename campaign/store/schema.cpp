@@ -1,6 +1,7 @@
 #include "store/schema.hpp"
 
 #include <array>
+#include <string>
 
 namespace campaign {
 
@@ -39,8 +40,8 @@ CREATE TABLE beds(
   bulk_density REAL, solid_fraction REAL, coordination REAL, build_seconds REAL, recorded_at REAL);
 )sql";
 
-// One row per run of a study with the paper's quantities side by side.
-constexpr std::string_view kViews = R"sql(
+// One row per run of a study with the paper's quantities side by side (schema 2).
+constexpr std::string_view kRunResultsV2 = R"sql(
 CREATE VIEW run_results AS
 SELECT m.study, m.preset, m.label, r.id AS run_id, r.experiment, r.status,
   (SELECT value FROM run_params p WHERE p.run_id = r.id AND p.name = 'drive.slip') AS slip,
@@ -56,7 +57,10 @@ SELECT m.study, m.preset, m.label, r.id AS run_id, r.experiment, r.status,
   r.wall_seconds, r.simulated_time, r.soil_particles, r.wheel_members
 FROM study_runs m JOIN runs r ON r.id = m.run_id LEFT JOIN metrics x ON x.run_id = r.id
 GROUP BY m.study, m.preset, r.id;
+)sql";
 
+// The views over run_results, unchanged since schema 2.
+constexpr std::string_view kComparisonViews = R"sql(
 -- Rough minus flat, in percent of |flat| (PAPER.md §7), per study, preset and slip;
 -- the standard error propagated from both means (first order, independent runs).
 CREATE VIEW percent_change AS
@@ -93,9 +97,10 @@ GROUP BY m.study, m.preset, r.id, x.quantity;
 
 // Each worker's CPU seconds (all threads), summed over attempts like wall_seconds:
 // what a run costs whatever else the machine was doing (accuracy-cost tables).
-constexpr std::string_view kCpuSeconds = R"sql(
+constexpr std::string_view kCpuSecondsColumn = R"sql(
 ALTER TABLE runs ADD COLUMN cpu_seconds REAL;
-DROP VIEW run_results;
+DROP VIEW run_results;)sql";
+constexpr std::string_view kRunResultsV3 = R"sql(
 CREATE VIEW run_results AS
 SELECT m.study, m.preset, m.label, r.id AS run_id, r.experiment, r.status,
   (SELECT value FROM run_params p WHERE p.run_id = r.id AND p.name = 'drive.slip') AS slip,
@@ -124,15 +129,65 @@ CREATE TABLE series_samples(
   PRIMARY KEY(run_id, row)) WITHOUT ROWID;  -- rows stored once, in key order
 )sql";
 
-constexpr std::array kMigrations{
-    Migration{1, kTables},
-    Migration{2, kViews},
-    Migration{3, kCpuSeconds},
-    Migration{4, kSeriesSamples},
-};
+// Runs held by a scheduler (campaign run --executor slurm): status 'queued', which
+// executor has the run and its job id, and the jobs submitted. SQLite cannot widen a
+// CHECK in place, so runs is rebuilt (its rows copied as they are) with the views over it.
+constexpr std::string_view kSchedulerJobs = R"sql(
+DROP VIEW percent_change;
+DROP VIEW spreads;
+DROP VIEW run_results;
+PRAGMA defer_foreign_keys = ON;
+CREATE TABLE runs_v5(
+  id TEXT PRIMARY KEY, experiment TEXT NOT NULL, bed_key TEXT NOT NULL, spec_json TEXT NOT NULL,
+  key_text TEXT NOT NULL,
+  status TEXT NOT NULL CHECK(status IN ('pending','queued','running','done','failed','interrupted')),
+  error TEXT, attempts INTEGER NOT NULL DEFAULT 0, started_at REAL, finished_at REAL, wall_seconds REAL,
+  simulated_time REAL, threads INTEGER, host TEXT, engine_version TEXT, git_commit TEXT,
+  effects TEXT, soil_particles INTEGER, wheel_members INTEGER, escaped_grains INTEGER,
+  window_start REAL, window_end REAL, tracking_ok INTEGER, tracking_message TEXT,
+  resumed_from_step INTEGER, series_file TEXT, cpu_seconds REAL,
+  executor TEXT,                    -- local | slurm: who has (or last had) the run
+  job_id TEXT);                     -- the scheduler's id of the last attempt: '4711_3' (array 4711, task 3)
+INSERT INTO runs_v5(id, experiment, bed_key, spec_json, key_text, status, error, attempts, started_at,
+  finished_at, wall_seconds, simulated_time, threads, host, engine_version, git_commit, effects,
+  soil_particles, wheel_members, escaped_grains, window_start, window_end, tracking_ok, tracking_message,
+  resumed_from_step, series_file, cpu_seconds, executor)
+SELECT id, experiment, bed_key, spec_json, key_text, status, error, attempts, started_at,
+  finished_at, wall_seconds, simulated_time, threads, host, engine_version, git_commit, effects,
+  soil_particles, wheel_members, escaped_grains, window_start, window_end, tracking_ok, tracking_message,
+  resumed_from_step, series_file, cpu_seconds, CASE WHEN attempts > 0 THEN 'local' END FROM runs;
+DROP TABLE runs;
+ALTER TABLE runs_v5 RENAME TO runs;
+CREATE TABLE scheduler_jobs(
+  job_id TEXT PRIMARY KEY,          -- the scheduler's id (an array's own id)
+  executor TEXT NOT NULL,           -- slurm
+  kind TEXT NOT NULL CHECK(kind IN ('bed','runs')),
+  study TEXT NOT NULL, preset TEXT NOT NULL,
+  bed_key TEXT,                     -- the bed a bed job builds
+  name TEXT NOT NULL,               -- the job name the scheduler shows
+  script TEXT NOT NULL,             -- the job script, relative to work_dir
+  work_dir TEXT NOT NULL,
+  tasks INTEGER NOT NULL,           -- 1 for a bed job
+  submitted_at REAL NOT NULL,
+  ended_at REAL);                   -- when it was last seen gone from the queue (NULL: queued or running)
+)sql";
 
 }  // namespace
 
-std::span<const Migration> schema_migrations() { return kMigrations; }
+std::span<const Migration> schema_migrations() {
+  // shipped migrations keep their exact text; later ones reuse the view definitions
+  static const std::string views = std::string(kRunResultsV2) + std::string(kComparisonViews);
+  static const std::string cpu_seconds = std::string(kCpuSecondsColumn) + std::string(kRunResultsV3);
+  static const std::string scheduler_jobs =
+      std::string(kSchedulerJobs) + std::string(kRunResultsV3) + std::string(kComparisonViews);
+  static const std::array kMigrations{
+      Migration{1, kTables},
+      Migration{2, views},
+      Migration{3, cpu_seconds},
+      Migration{4, kSeriesSamples},
+      Migration{5, scheduler_jobs},
+  };
+  return kMigrations;
+}
 
 }  // namespace campaign

@@ -77,7 +77,7 @@ scene:
 
 campaign::RunOutcome outcome(double dp, double torque) {
   campaign::RunOutcome o;
-  o.status = "done";
+  o.status = campaign::RunStatus::kDone;
   o.simulated_time = 3.0;
   o.window_start = 1.0;
   o.window_end = 3.0;

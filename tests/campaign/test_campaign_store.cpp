@@ -19,7 +19,7 @@ using test_cli::run;
 
 campaign::RunOutcome outcome(double dp, double dp_se, double torque, double torque_se) {
   campaign::RunOutcome o;
-  o.status = "done";
+  o.status = campaign::RunStatus::kDone;
   o.simulated_time = 1.0;
   o.wall_seconds = 2.0;
   o.metrics["drawbar_pull"] = {{"mean", dp}, {"std_error", dp_se}, {"min", dp - 3}, {"p25", dp - 1},

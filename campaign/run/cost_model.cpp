@@ -1,0 +1,59 @@
+#include "run/cost_model.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numeric>
+#include <vector>
+
+#include "store/sqlite_db.hpp"
+
+namespace campaign {
+
+double estimated_spheres(const SceneFile& s) {
+  const double a = s.block.min_diameter, b = s.block.max_diameter;
+  const double d3 = b > a ? (b * b * b * b - a * a * a * a) / (4 * (b - a)) : a * a * a;
+  return 0.57 * s.bed.width * s.bed.length * s.bed.depth / (M_PI / 6 * d3);
+}
+
+double scheduled_time(const SceneFile& s) { return s.drive.rest_time + s.drive.ramp_time + s.drive.hold_time; }
+
+double CostModel::core_seconds_per_step(double spheres) const { return c * std::pow(spheres, alpha); }
+
+double CostModel::core_seconds(const SceneFile& s) const {
+  return core_seconds_per_step(estimated_spheres(s)) * scheduled_time(s) / s.drive.dt;
+}
+
+CostModel measured_cost_model(const std::string& db_path) {
+  CostModel m;
+  if (!std::filesystem::exists(db_path)) return m;
+  SqliteDb db = SqliteDb::open(db_path, OpenMode::ReadOnly);
+  Statement q = db.prepare(
+      "SELECT r.soil_particles, COALESCE(NULLIF(r.cpu_seconds, 0), r.wall_seconds * r.threads) / (r.simulated_time / p.value) "
+      "FROM runs r JOIN run_params p ON p.run_id = r.id AND p.name = 'drive.dt' "
+      "WHERE r.status = 'done' AND r.wall_seconds > 0 AND r.soil_particles > 0 AND r.resumed_from_step = 0");
+  std::vector<double> x, y;  // log N, log core-seconds per step
+  for (Statement& row : q.rows()) {
+    x.push_back(std::log(row.column_double(0)));
+    y.push_back(std::log(row.column_double(1)));
+  }
+  const double n = static_cast<double>(x.size());
+  if (x.empty()) return m;
+  const double mx = std::accumulate(x.begin(), x.end(), 0.0) / n, my = std::accumulate(y.begin(), y.end(), 0.0) / n;
+  double sxx = 0, sxy = 0;
+  for (size_t k = 0; k < x.size(); ++k) {
+    sxx += (x[k] - mx) * (x[k] - mx);
+    sxy += (x[k] - mx) * (y[k] - my);
+  }
+  const bool fit = x.size() >= 3 && sxx / n > 0.25;  // N spread over more than a factor ~1.6
+  m.alpha = fit ? sxy / sxx : 1.0;
+  m.c = std::exp(my - m.alpha * mx);
+  double scatter = 0;
+  for (size_t k = 0; k < x.size(); ++k) scatter += std::pow(y[k] - std::log(m.c) - m.alpha * x[k], 2);
+  m.source = fmt::format("measured on {} done runs in {}: core-s per step = {:.3g} N^{:.2f}, scatter ×{:.2f}",
+                         x.size(), db_path, m.c, m.alpha, std::exp(std::sqrt(scatter / n)));
+  return m;
+}
+
+}  // namespace campaign

@@ -1,0 +1,55 @@
+#include "run/work_plan.hpp"
+
+#include <unistd.h>
+
+#include <fstream>
+#include <map>
+#include <stdexcept>
+
+#include "run/run_scene.hpp"
+
+namespace campaign {
+
+bool bed_cached(const std::filesystem::path& beds_dir, const StudyRun& run) {
+  return std::filesystem::exists(bed_path(beds_dir, run.scene));
+}
+
+namespace {
+
+// temp file and rename: another campaign's bed job may be reading the old one
+std::filesystem::path write_scene(const std::filesystem::path& path, const SceneFile& scene) {
+  std::filesystem::create_directories(path.parent_path());
+  const std::filesystem::path tmp = path.string() + "." + std::to_string(getpid());
+  {
+    std::ofstream f(tmp);
+    f << resolved_scene_yaml(scene);
+    if (!f) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  std::filesystem::rename(tmp, path);
+  return path;
+}
+
+}  // namespace
+
+std::filesystem::path write_run_scene(const std::filesystem::path& work_dir, const StudyRun& run) {
+  return write_scene(work_dir / "runs" / run.id / "scene.yaml", run.scene);
+}
+
+std::filesystem::path write_bed_scene(const std::filesystem::path& work_dir, const StudyRun& run) {
+  return write_scene(work_dir / "beds" / (run.bed_key + ".scene.yaml"), run.scene);
+}
+
+WorkPlan plan_work(const Study& study, const std::vector<size_t>& runs, const std::filesystem::path& beds_dir) {
+  WorkPlan plan;
+  plan.runs = runs;
+  std::map<std::string, size_t> index;  // bed key -> position in plan.beds
+  for (size_t i : runs) {
+    const StudyRun& r = study.runs[i];
+    auto [it, fresh] = index.try_emplace(r.bed_key, plan.beds.size());
+    if (fresh) plan.beds.push_back({r.bed_key, i, {}, bed_cached(beds_dir, r)});
+    plan.beds[it->second].runs.push_back(i);
+  }
+  return plan;
+}
+
+}  // namespace campaign
