@@ -150,7 +150,7 @@ stop_one() {
 
 stop() {
   # the jobs go first, while the daemons can still end them cleanly
-  if live_pid "$dir/slurmctld.pid" >/dev/null; then scancel --full --quiet --cluster=wheelsoil-local -u root 2>/dev/null || true; fi
+  if live_pid "$dir/slurmctld.pid" >/dev/null; then scancel --quiet --user="$(id -un)" 2>/dev/null || true; fi
   stop_one slurmd
   stop_one slurmctld
   stop_one munged

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <fmt/ostream.h>
+#include <map>
 #include <memory>
 #include <set>
 
@@ -24,15 +25,18 @@ struct CancelOptions {
   std::string study, preset, db = kDefaultDatabase;
 };
 
-// Bed keys that runs of other studies, still with the scheduler, wait for.
-std::set<std::string> beds_needed_elsewhere(SqliteDb& db, const std::string& study) {
+// The bed keys of runs held by SLURM: of this study (`mine`), and of other studies whose
+// task squeue still shows (`others`): a bed job is cancelled only when no one else waits for it.
+void held_beds(SqliteDb& db, const std::string& study, const std::map<std::string, std::string>& live,
+               std::set<std::string>& mine, std::set<std::string>& others) {
   Statement q = db.prepare(
-      "SELECT DISTINCT r.bed_key FROM runs r JOIN study_runs m ON m.run_id = r.id "
-      "WHERE r.executor = 'slurm' AND r.status IN (?, ?) AND m.study != ?");
-  q.bind(1, status_text(RunStatus::kQueued)).bind(2, status_text(RunStatus::kRunning)).bind(3, study);
-  std::set<std::string> out;
-  for (Statement& row : q.rows()) out.insert(row.column_text(0));
-  return out;
+      "SELECT r.bed_key, r.job_id, m.study = ? FROM runs r JOIN study_runs m ON m.run_id = r.id "
+      "WHERE r.executor = 'slurm' AND r.status IN (?, ?)");
+  q.bind(1, study).bind(2, status_text(RunStatus::kQueued)).bind(3, status_text(RunStatus::kRunning));
+  for (Statement& row : q.rows()) {
+    if (row.column_int64(2)) mine.insert(row.column_text(0));
+    else if (live.count(array_of(row.column_text(1)))) others.insert(row.column_text(0));
+  }
 }
 
 int cancel(CancelOptions o, const CliStreams& io) {
@@ -44,18 +48,22 @@ int cancel(CancelOptions o, const CliStreams& io) {
   const std::optional<std::string> name = study_name_or_report("cancel", o.study, o.preset, io.err);
   if (!name) return 2;
   SqliteDb db = SqliteDb::open(o.db, OpenMode::ReadOnly);
-  const std::vector<SchedulerJob> jobs = open_jobs(db, "slurm", *name, all_presets ? "" : o.preset);
-  const std::set<std::string> shared = beds_needed_elsewhere(db, *name);
   try {
     SlurmClient::require_tools();
     const SlurmClient slurm;
     std::map<std::string, std::string> live;  // job id -> its name in the queue
     for (const auto& [task, q] : slurm.queue()) live[array_of(task)] = q.name;
+    std::set<std::string> my_beds, other_beds;
+    held_beds(db, *name, live, my_beds, other_beds);
+    // this study's jobs, and the bed jobs (whoever submitted them) that its runs wait for
+    std::vector<SchedulerJob> jobs = open_jobs(db, "slurm", *name, all_presets ? "" : o.preset);
+    for (const SchedulerJob& j : open_jobs(db, "slurm"))
+      if (j.kind == "bed" && j.study != *name && my_beds.count(j.bed_key)) jobs.push_back(j);
     std::vector<std::string> ids;
     for (const SchedulerJob& j : jobs) {
       const auto it = live.find(j.job_id);
       if (it == live.end() || it->second != j.name) continue;  // gone, or no longer ours
-      if (j.kind == "bed" && shared.count(j.bed_key)) {
+      if (j.kind == "bed" && other_beds.count(j.bed_key)) {
         fmt::print(io.out, "job {} ({}) left: other studies' runs wait for its bed\n", j.job_id, j.name);
         continue;
       }
@@ -68,7 +76,7 @@ int cancel(CancelOptions o, const CliStreams& io) {
     }
     slurm.cancel(ids);
     fmt::print(io.out, "study {}: {} job(s) cancelled; `campaign status` or `campaign run` records their runs "
-                       "(interrupted: they resume from their checkpoints)\n", *name, ids.size());
+                       "as interrupted; the next `campaign run` submits them again (from their checkpoints where they had begun)\n", *name, ids.size());
   } catch (const SlurmError& e) {
     fmt::print(io.err, "campaign cancel: {}\n", e.what());
     return 2;

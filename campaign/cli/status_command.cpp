@@ -48,7 +48,9 @@ int status(const StatusOptions& o, const CliStreams& io) {
     name = first->name;
     for (const std::string& preset : first->presets.empty() ? std::vector<std::string>{first->preset}
                                                             : first->presets) {
-      const std::optional<Study> s = load_study_or_report("status", o.study, preset, io.err);
+      // a study without presets is its one ("base") preset: the file as loaded
+      const std::optional<Study> s =
+          first->presets.empty() ? first : load_study_or_report("status", o.study, preset, io.err);
       if (!s) return 2;
       if (cluster_runs(o.db, *s) > 0) {
         CampaignOptions c;

@@ -63,7 +63,7 @@ class Coordinator {
     std::signal(SIGTERM, on_coordinator_signal);
     g_signal.store(0);
     prepare(/*register_runs=*/true);
-    executor_ = make_executor();
+    executor_ = make_executor(o_.executor);
     fmt::print(out_, "study {} (preset {}): {} runs: {} done, {} to run{} on {}; database {}\n", study_.name,
                study_.preset, study_.runs.size(), done_, to_run_.size(),
                held_.runs.empty() ? "" : fmt::format(", {} already with the scheduler", held_.runs.size()),
@@ -80,7 +80,7 @@ class Coordinator {
       fmt::print(out_, "following: `campaign status {}`; resuming the follow: the same `campaign run` again; "
                        "cancelling: `campaign cancel {}`\n", study_.file, study_.file);
     if (stopping_) return 130;
-    if (submit_failed_ || failed_ > 0) return 1;
+    if (submit_failed_ || failed_ > 0 || interrupted_left_ > 0) return 1;
     return detached || not_run == 0 ? 0 : 1;
   }
 
@@ -88,7 +88,7 @@ class Coordinator {
   void settle() {
     prepare(/*register_runs=*/false);
     if (held_.runs.empty()) return;
-    executor_ = make_executor();
+    executor_ = make_executor("slurm");
     for (const ExecutorEvent& e : executor_->poll()) handle(e);
   }
 
@@ -139,8 +139,8 @@ class Coordinator {
     }
   }
 
-  std::unique_ptr<Executor> make_executor() {
-    if (o_.executor == "local") {
+  std::unique_ptr<Executor> make_executor(const std::string& kind) {
+    if (kind == "local") {
       LocalPoolOptions l;
       l.jobs = o_.jobs;
       l.threads = o_.threads;
@@ -248,6 +248,7 @@ class Coordinator {
       executor_->submit(plan_work(study_, {e.run}, o_.work_dir / "beds"));
       return;
     }
+    if (got.status == RunStatus::kInterrupted) ++interrupted_left_;
     outstanding_.erase(e.run);
   }
 
@@ -300,7 +301,7 @@ class Coordinator {
   std::set<size_t> outstanding_;  // runs not yet ended for good in this session
   std::vector<std::string> notes_;
   bool stopping_ = false, submit_failed_ = false;
-  int done_ = 0, failed_ = 0, interrupted_ = 0;
+  int done_ = 0, failed_ = 0, interrupted_ = 0, interrupted_left_ = 0;
   double done_sim_ = 0, done_wall_ = 0;
 };
 

@@ -136,8 +136,12 @@ constexpr std::string_view kSchedulerJobs = R"sql(
 DROP VIEW percent_change;
 DROP VIEW spreads;
 DROP VIEW run_results;
+-- the rows wait in a copy; the drop leaves the other tables' rows without their run,
+-- which the foreign keys (deferred to the commit) accept until the new runs has them
 PRAGMA defer_foreign_keys = ON;
-CREATE TABLE runs_v5(
+CREATE TEMP TABLE runs_v4 AS SELECT * FROM runs;
+DROP TABLE runs;
+CREATE TABLE runs(
   id TEXT PRIMARY KEY, experiment TEXT NOT NULL, bed_key TEXT NOT NULL, spec_json TEXT NOT NULL,
   key_text TEXT NOT NULL,
   status TEXT NOT NULL CHECK(status IN ('pending','queued','running','done','failed','interrupted')),
@@ -148,16 +152,15 @@ CREATE TABLE runs_v5(
   resumed_from_step INTEGER, series_file TEXT, cpu_seconds REAL,
   executor TEXT,                    -- local | slurm: who has (or last had) the run
   job_id TEXT);                     -- the scheduler's id of the last attempt: '4711_3' (array 4711, task 3)
-INSERT INTO runs_v5(id, experiment, bed_key, spec_json, key_text, status, error, attempts, started_at,
+INSERT INTO runs(id, experiment, bed_key, spec_json, key_text, status, error, attempts, started_at,
   finished_at, wall_seconds, simulated_time, threads, host, engine_version, git_commit, effects,
   soil_particles, wheel_members, escaped_grains, window_start, window_end, tracking_ok, tracking_message,
   resumed_from_step, series_file, cpu_seconds, executor)
 SELECT id, experiment, bed_key, spec_json, key_text, status, error, attempts, started_at,
   finished_at, wall_seconds, simulated_time, threads, host, engine_version, git_commit, effects,
   soil_particles, wheel_members, escaped_grains, window_start, window_end, tracking_ok, tracking_message,
-  resumed_from_step, series_file, cpu_seconds, CASE WHEN attempts > 0 THEN 'local' END FROM runs;
-DROP TABLE runs;
-ALTER TABLE runs_v5 RENAME TO runs;
+  resumed_from_step, series_file, cpu_seconds, CASE WHEN attempts > 0 THEN 'local' END FROM temp.runs_v4;
+DROP TABLE temp.runs_v4;
 CREATE TABLE scheduler_jobs(
   job_id TEXT PRIMARY KEY,          -- the scheduler's id (an array's own id)
   executor TEXT NOT NULL,           -- slurm

@@ -16,3 +16,5 @@ add_dependencies(test_campaign_run campaign)
 target_compile_definitions(test_campaign_run PRIVATE CAMPAIGN_EXE="$<TARGET_FILE:campaign>")
 # Runs gnuplot (installed by scripts/install-deps.sh) on figures of known rows.
 wheelsoil_add_test(test_campaign_plot LABEL campaign SOURCES test_campaign_plot.cpp LIBS campaign_core)
+# --executor slurm without a scheduler: job scripts, parsing, and a fake sbatch on PATH.
+wheelsoil_add_test(test_slurm_jobs LABEL campaign SOURCES test_slurm_jobs.cpp LIBS campaign_core)

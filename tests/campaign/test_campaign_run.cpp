@@ -3,25 +3,26 @@
 // SIGKILL mid-run resumes inside the interrupted runs and ends with the metrics of
 // an uninterrupted campaign, bit for bit.
 #include <signal.h>
-#include <fcntl.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <catch2/catch.hpp>
-#include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <map>
-#include <sstream>
-#include <thread>
 
-#include "store/sqlite_db.hpp"
+#include "campaign_process.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string tmp(const std::string& name) { return std::string(WHEELSOIL_TEST_TMP) + "/" + name; }
+using namespace campaign_process;
+
+std::vector<std::string> run_args(const std::string& study, const std::string& dir) {
+  return {CAMPAIGN_EXE, "run", study, "-j", "2", "-t", "1", "--db", dir + "/campaign.db", "--work-dir",
+          dir + "/work", "--quiet-progress", "--checkpoint-interval", "0.5"};
+}
+
+bool wait_for_checkpoint_in(const std::string& dir) { return wait_for_checkpoint(dir + "/work"); }
+void same_metrics(const std::string& a, const std::string& b) { campaign_process::same_metrics(a, b, 3); }
 
 // Three slips on one coarse bed, about 5 s of work each on one thread.
 const char* kTinyStudy = R"(study: tiny_run
@@ -34,84 +35,6 @@ scene:
 matrix:
   product: {drive.slip: [0.1, 0.3, 0.5]}
 )";
-
-pid_t start(const std::vector<std::string>& args, const std::string& log) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(fd, 1);
-    dup2(fd, 2);
-    std::vector<char*> argv;
-    std::vector<std::string> copy = args;
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(CAMPAIGN_EXE, argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-
-int wait_exit(pid_t pid) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
-std::vector<std::string> run_args(const std::string& study, const std::string& dir) {
-  return {CAMPAIGN_EXE, "run", study, "-j", "2", "-t", "1", "--db", dir + "/campaign.db", "--work-dir",
-          dir + "/work", "--quiet-progress", "--checkpoint-interval", "0.5"};
-}
-
-std::string read(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-// run id -> "quantity.statistic" -> value, for every stored metric except wall-clock ones
-std::map<std::string, std::map<std::string, double>> metrics(const std::string& db_path) {
-  campaign::SqliteDb db = campaign::SqliteDb::open(db_path, campaign::OpenMode::ReadOnly);
-  campaign::Statement q = db.prepare(
-      "SELECT run_id, quantity, statistic, value FROM metrics WHERE quantity NOT LIKE '%wall%' AND value IS NOT NULL");
-  std::map<std::string, std::map<std::string, double>> out;
-  for (auto& row : q.rows()) out[row.column_text(0)][row.column_text(1) + "." + row.column_text(2)] = row.column_double(3);
-  return out;
-}
-
-int count(const std::string& db_path, const std::string& sql) {
-  campaign::SqliteDb db = campaign::SqliteDb::open(db_path, campaign::OpenMode::ReadOnly);
-  campaign::Statement q = db.prepare(sql);
-  q.step();
-  return static_cast<int>(q.column_int64(0));
-}
-
-// Waits (up to a minute) until some run of the campaign in dir has written a checkpoint.
-bool wait_for_checkpoint(const std::string& dir) {
-  for (int i = 0; i < 1200; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    if (!fs::exists(dir + "/work/runs")) continue;
-    for (const auto& e : fs::recursive_directory_iterator(dir + "/work/runs"))
-      if (e.path().filename() == "checkpoint.h5") return true;
-  }
-  return false;
-}
-
-// Every metric of campaign a equals campaign b's, bit for bit.
-void same_metrics(const std::string& db_a, const std::string& db_b) {
-  const auto ma = metrics(db_a), mb = metrics(db_b);
-  REQUIRE(ma.size() == 3);
-  REQUIRE(mb.size() == 3);
-  for (const auto& [id, values] : ma) {
-    INFO("run " << id);
-    REQUIRE(mb.count(id) == 1);
-    CHECK(values.size() == mb.at(id).size());
-    for (const auto& [name, v] : values) {
-      INFO(name);
-      CHECK(mb.at(id).at(name) == v);
-    }
-  }
-}
 
 // The worker processes of the campaign whose work folder is `work` (from /proc).
 std::vector<pid_t> worker_pids(const std::string& work) {
@@ -126,12 +49,6 @@ std::vector<pid_t> worker_pids(const std::string& work) {
       out.push_back(std::stoi(name));
   }
   return out;
-}
-
-int occurrences(const std::string& text, const std::string& what) {
-  int n = 0;
-  for (size_t p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
-  return n;
 }
 
 }  // namespace
@@ -170,7 +87,7 @@ TEST_CASE("a campaign killed with SIGKILL resumes inside its runs and matches an
 
   // interrupted: kill -9 the coordinator once a run has written a checkpoint
   const pid_t coordinator = start(run_args(study, b), b + "/out1.txt");
-  REQUIRE(wait_for_checkpoint(b));
+  REQUIRE(wait_for_checkpoint_in(b));
   kill(coordinator, SIGKILL);
   CHECK(wait_exit(coordinator) == 128 + SIGKILL);
   // the orphaned workers were told to stop (PR_SET_PDEATHSIG) and checkpoint; the
@@ -189,7 +106,7 @@ TEST_CASE("a campaign killed with SIGKILL resumes inside its runs and matches an
   fs::remove_all(c);
   fs::create_directories(c);
   const pid_t coordinator_c = start(run_args(study, c), c + "/out.txt");
-  REQUIRE(wait_for_checkpoint(c));
+  REQUIRE(wait_for_checkpoint_in(c));
   const std::vector<pid_t> workers = worker_pids(c + "/work");
   REQUIRE(!workers.empty());
   kill(workers.front(), SIGKILL);
@@ -208,7 +125,7 @@ TEST_CASE("Ctrl-C stops a campaign cleanly: its runs are recorded as interrupted
   fs::remove_all(c);
   fs::create_directories(c);
   const pid_t coordinator = start(run_args(study, c), c + "/out1.txt");
-  REQUIRE(wait_for_checkpoint(c));
+  REQUIRE(wait_for_checkpoint_in(c));
   kill(coordinator, SIGINT);
   CHECK(wait_exit(coordinator) == 130);
   const std::string db = c + "/campaign.db";
@@ -217,4 +134,36 @@ TEST_CASE("Ctrl-C stops a campaign cleanly: its runs are recorded as interrupted
   CHECK_THAT(read(c + "/out1.txt"), Catch::Matchers::Contains("interrupted"));
   REQUIRE(wait_exit(start(run_args(study, c), c + "/out2.txt")) == 0);
   CHECK(count(db, "SELECT COUNT(*) FROM runs WHERE status = 'done'") == 3);
+}
+
+TEST_CASE("two campaign runs on one database at once: the second refuses and no run executes twice",
+          "[campaign][run]") {
+  const std::string study = tmp("tiny_run_twice.yaml");
+  std::ofstream(study) << kTinyStudy;
+  const std::string d = fresh_dir("campaign_twice");
+  const pid_t first = start(run_args(study, d), d + "/first.txt");
+  REQUIRE(wait_for_checkpoint_in(d));  // the first is mid-run
+  struct Second {
+    std::string db, work, refusal;
+  };
+  // the same database and work folder; the same database, its own work folder; its own database, the same work folder
+  for (const Second& s : {Second{d + "/campaign.db", d + "/work", "is using the database"},
+                          Second{d + "/campaign.db", d + "/work2", "is using the database"},
+                          Second{d + "/other.db", d + "/work", "is using the work folder"}}) {
+    INFO(s.db << " " << s.work);
+    const std::string log = d + "/second.txt";
+    const pid_t second = start({CAMPAIGN_EXE, "run", study, "-j", "2", "-t", "1", "--db", s.db, "--work-dir", s.work,
+                                "--quiet-progress"}, log);
+    CHECK(wait_exit(second) == 1);
+    CHECK_THAT(read(log), Catch::Matchers::Contains("another `campaign run` (host") &&
+                              Catch::Matchers::Contains(s.refusal));
+  }
+  CHECK(wait_exit(first) == 0);
+  CHECK(count(d + "/campaign.db", "SELECT COUNT(*) FROM runs WHERE status = 'done' AND attempts = 1") == 3);
+  const auto starts = worker_starts(d + "/work");
+  CHECK(starts.size() == 3);
+  for (const auto& [id, n] : starts) {
+    INFO("run " << id);
+    CHECK(n == 1);
+  }
 }

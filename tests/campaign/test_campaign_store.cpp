@@ -108,3 +108,44 @@ TEST_CASE("campaign query opens the database read-only", "[store][query]") {
   const Cli e = run({"export", study_file, "--table", "percent-change", "--db", db});
   CHECK_THAT(e.err, Contains("3 run(s) of known_rows preset base are not done"));
 }
+
+TEST_CASE("schema 5 migrates a shipped database: rows and views kept, 'queued' and job ids recorded",
+          "[campaign][store]") {
+  // a copy of the committed results: never written to itself
+  const std::string db = tmp("migrate_v4.db");
+  std::filesystem::remove(db);
+  std::filesystem::copy_file(std::string(WHEELSOIL_SOURCE_DIR) + "/results/campaign.db", db);
+  const auto scalar = [](campaign::SqliteDb& d, const std::string& sql) {
+    campaign::Statement q = d.prepare(sql);
+    REQUIRE(q.step());
+    return q.column_text(0);
+  };
+  std::string before_runs, before_results, before_metrics, version;
+  {
+    campaign::SqliteDb d = campaign::SqliteDb::open(db);
+    version = scalar(d, "PRAGMA user_version");
+    before_runs = scalar(d, "SELECT group_concat(id || status || attempts || COALESCE(cpu_seconds, ''), ',') FROM runs");
+    before_results = scalar(d, "SELECT group_concat(run_id || COALESCE(drawbar_pull, '') || COALESCE(cpu_seconds, ''), ',') FROM run_results");
+    before_metrics = scalar(d, "SELECT COUNT(*) || ' ' || SUM(value) FROM metrics");
+  }
+  REQUIRE(version == "4");
+  campaign::CampaignStore store = campaign::CampaignStore::open(db);
+  campaign::SqliteDb& d = store.db();
+  CHECK(scalar(d, "PRAGMA user_version") == "5");
+  CHECK(scalar(d, "SELECT group_concat(id || status || attempts || COALESCE(cpu_seconds, ''), ',') FROM runs") == before_runs);
+  CHECK(scalar(d, "SELECT group_concat(run_id || COALESCE(drawbar_pull, '') || COALESCE(cpu_seconds, ''), ',') FROM run_results") ==
+        before_results);
+  CHECK(scalar(d, "SELECT COUNT(*) || ' ' || SUM(value) FROM metrics") == before_metrics);
+  CHECK(scalar(d, "SELECT COUNT(*) FROM percent_change") != "0");
+  CHECK(scalar(d, "SELECT COUNT(*) FROM runs WHERE attempts > 0 AND executor = 'local'") ==
+        scalar(d, "SELECT COUNT(*) FROM runs WHERE attempts > 0"));
+  campaign::Statement fk = d.prepare("PRAGMA foreign_key_check");
+  CHECK_FALSE(fk.step());
+  const std::string id = scalar(d, "SELECT id FROM runs LIMIT 1");
+  store.mark_started(id, campaign::RunStatus::kQueued, 2, "slurm", "4711_3");
+  CHECK(scalar(d, "SELECT status || ' ' || executor || ' ' || job_id FROM runs WHERE id = '" + id + "'") ==
+        "queued slurm 4711_3");
+  // the foreign keys still hold against the rebuilt table
+  CHECK_THROWS_WITH(d.exec("INSERT INTO metrics(run_id, quantity, statistic, value) VALUES('nope', 'x', 'mean', 1)"),
+                    Contains("FOREIGN KEY"));
+}
