@@ -164,7 +164,6 @@ class Coordinator {
   // The main loop: events in, database and progress out. Returns true when it left
   // with work still on the cluster (detached, or Ctrl-C on a scheduler's runs).
   bool follow() {
-    double last_status = 0;
     while (true) {
       if (g_signal.load() && !stopping_) {
         g_signal.store(0);
@@ -180,7 +179,6 @@ class Coordinator {
       for (const ExecutorEvent& e : executor_->poll()) handle(e);
       lock_.heartbeat();
       progress_.update(progress_state(), now());
-      if (now() - last_status > 60) last_status = now();  // about once a minute: the live report's hook
       if (executor_->idle()) return false;
       if (executor_->detached() && !stopping_) return true;
     }

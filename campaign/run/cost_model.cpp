@@ -38,6 +38,8 @@ CostModel measured_cost_model(const std::string& db_path) {
     x.push_back(std::log(row.column_double(0)));
     y.push_back(std::log(row.column_double(1)));
   }
+  Statement beds = db.prepare("SELECT MAX(build_seconds / particles) FROM beds WHERE particles > 0 AND build_seconds > 0");
+  if (beds.step() && !beds.column_is_null(0)) m.bed_seconds_per_sphere = beds.column_double(0);
   const double n = static_cast<double>(x.size());
   if (x.empty()) return m;
   const double mx = std::accumulate(x.begin(), x.end(), 0.0) / n, my = std::accumulate(y.begin(), y.end(), 0.0) / n;

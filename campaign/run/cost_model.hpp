@@ -24,6 +24,8 @@ double scheduled_time(const SceneFile& s);
 struct CostModel {
   double c = 1.0 / 5e6, alpha = 1.0;
   std::string source = "no runs measured yet: assumed 5e6 sphere-steps per core-second";
+  // Bed builds: the slowest wall seconds per sphere of the beds in the database (0: none).
+  double bed_seconds_per_sphere = 0.0;
   double core_seconds_per_step(double spheres) const;
   // The whole run: steps of the drive at the bed's estimated spheres.
   double core_seconds(const SceneFile& s) const;

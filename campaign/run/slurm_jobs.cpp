@@ -113,8 +113,8 @@ std::vector<SlurmJobSpec> slurm_jobs(const Study& study, const WorkPlan& plan, c
       b.bed_key = bed.key;
       b.runs = {bed.builder};
       b.name = prefix + ".bed." + bed.key.substr(0, 8);
-      // a bed build is not in the run cost model: the floor, or --time
-      b.time = time_for(0.0, b.time_rule);
+      // the slowest build per sphere in the database, at this bed's spheres
+      b.time = time_for(model.bed_seconds_per_sphere * estimated_spheres(study.runs[bed.builder].scene), b.time_rule);
       b.script = dir / ("bed." + bed.key.substr(0, 8) + ".sh");
       b.script_text = bed_script(study, bed.key, s);
       b.args = common_args(s, b.name, b.time);

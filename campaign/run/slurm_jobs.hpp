@@ -28,8 +28,8 @@ struct SlurmSettings {
   std::filesystem::path executable;     // the campaign binary the tasks run (on the shared filesystem)
 };
 
-// The default time limit of a job whose longest run is estimated at `estimated_wall`
-// seconds: max(15 min, 2 x estimate) plus the signal margin, in whole minutes, and at
+// The default time limit of a job whose longest run (a bed job: its build, at the
+// database's slowest seconds per sphere) is estimated at `estimated_wall` seconds: max(15 min, 2 x estimate) plus the signal margin, in whole minutes, and at
 // most the partition's MaxTime (a run that needs longer checkpoints and is resumed by
 // the next `campaign run`).
 int default_time_minutes(double estimated_wall, int signal_margin, std::optional<int> partition_max_minutes);
