@@ -236,7 +236,7 @@ class Coordinator {
     if (got.status == RunStatus::kDone) {
       ++done_;
       done_sim_ += got.simulated_time;
-      done_wall_ += e.end.wall_seconds;
+      done_wall_ += got.wall_seconds;
     } else if (got.status == RunStatus::kFailed) {
       ++failed_;
     } else {

@@ -32,13 +32,15 @@ Ingested Ingestor::record(const StudyRun& r, const AttemptEnd& e) {
 
   const std::filesystem::path outcome_file = run_dir(r.id) / "outcome.yaml";
   const std::optional<RunOutcome> outcome = attempt_outcome(outcome_file, e);
+  // a scheduler's task seen only once it had ended: the worker's own wall time
+  const double wall = e.wall_seconds > 0 || !outcome ? e.wall_seconds : outcome->wall_seconds;
   if (outcome && outcome->status != RunStatus::kInterrupted) {
-    // a scheduler's task seen only once it had ended: the worker's own wall time
-    store_.record_outcome(r.id, *outcome, e.wall_seconds > 0 ? e.wall_seconds : outcome->wall_seconds);
+    store_.record_outcome(r.id, *outcome, wall);
     got.status = outcome->status;
     got.simulated_time = outcome->simulated_time;
+    got.wall_seconds = wall;
     got.message = outcome->status == RunStatus::kDone
-                      ? fmt::format("run {} done in {:.0f} s{}", r.id, e.wall_seconds,
+                      ? fmt::format("run {} done in {:.0f} s{}", r.id, wall,
                                     outcome->resumed_from_step
                                         ? fmt::format(" (resumed at step {})", outcome->resumed_from_step)
                                         : "")
@@ -48,8 +50,7 @@ Ingested Ingestor::record(const StudyRun& r, const AttemptEnd& e) {
   if (outcome) {  // interrupted: its checkpoint is kept, the next attempt resumes it
     const std::string why = e.cause == Cause::kScheduler ? fmt::format("{}; the scheduler {}", outcome->error, e.how)
                                                           : outcome->error;
-    store_.record_failure(r.id, RunStatus::kInterrupted, why, e.wall_seconds > 0 ? e.wall_seconds : outcome->wall_seconds,
-                          outcome->cpu_seconds);
+    store_.record_failure(r.id, RunStatus::kInterrupted, why, wall, outcome->cpu_seconds);
     got.status = RunStatus::kInterrupted;
     got.retry = true;
     got.message = fmt::format("run {} interrupted at t = {:.3f} s; checkpoint kept ({})", r.id,

@@ -18,7 +18,7 @@ struct Ingested {
   RunStatus status = RunStatus::kFailed;
   bool retry = false;       // killed from outside: worth another attempt in this session
   std::string message;      // the event line for the user
-  double simulated_time = 0.0;
+  double simulated_time = 0.0, wall_seconds = 0.0;  // of this attempt
 };
 
 class Ingestor {
