@@ -107,10 +107,13 @@ class Coordinator {
       const size_t i = it->second;
       RunStatus status = s.status;
       if (in_flight(status) && s.executor == "slurm" && !s.job_id.empty()) {
-        // a scheduler's task may still be on it: follow it, never start it again
-        if (o_.executor == "slurm" || !register_runs) held_.runs.emplace_back(i, s.job_id);
-        else ++elsewhere;
-        outstanding_.insert(i);
+        // a scheduler's task may still be on it: follow it (SLURM, or status), never start it again
+        if (o_.executor == "slurm" || !register_runs) {
+          held_.runs.emplace_back(i, s.job_id);
+          outstanding_.insert(i);
+        } else {
+          ++elsewhere;
+        }
         continue;
       }
       if (status != RunStatus::kDone && ingestor_.ingest_done_leftover(study_.runs[i])) status = RunStatus::kDone;
@@ -121,14 +124,9 @@ class Coordinator {
         outstanding_.insert(i);
       }
     }
-    if (elsewhere > 0) {
+    if (elsewhere > 0)
       notes_.push_back(fmt::format("{} run(s) are queued or running as SLURM jobs: left to them (`campaign run "
                                    "--executor slurm` follows them, `campaign cancel` cancels them)", elsewhere));
-      for (const auto& [i, task] : held_.runs) outstanding_.erase(i);
-      held_.runs.clear();
-      for (const StoredRun& s : stored)
-        if (in_flight(s.status) && s.executor == "slurm" && index.count(s.id)) outstanding_.erase(index[s.id]);
-    }
     held_.jobs = open_jobs(store_.db(), "slurm");
     if (!register_runs) return;
     std::filesystem::create_directories(o_.work_dir / "beds");

@@ -182,7 +182,7 @@ class LocalExecutor final : public Executor {
     ExecutorEvent e;
     e.kind = is_bed ? ExecutorEvent::Kind::kNote : ExecutorEvent::Kind::kRunStarted;
     e.run = index;
-    e.text = fmt::format("bed {}: building for run {}", r.bed_key, r.id);
+    if (is_bed) e.text = fmt::format("bed {}: building for run {}", r.bed_key, r.id);
     events_.push_back(std::move(e));
     children_.push_back(std::move(c));
   }

@@ -107,7 +107,7 @@ TEST_CASE("slurm: the default time limit and SLURM's outputs", "[campaign][slurm
   CHECK(campaign::shell_quote("it's") == "'it'\\''s'");
 }
 
-TEST_CASE("--executor slurm without SLURM, or with sbatch refusing: the reason, nothing recorded as submitted",
+TEST_CASE("the SLURM executor without SLURM, or with sbatch refusing: the reason, nothing recorded as submitted",
           "[campaign][slurm_jobs]") {
   const std::string file = test_cli::write_file("slurm_fake.yaml", kStudy);
   const std::string dir = tmp("slurm_fake");

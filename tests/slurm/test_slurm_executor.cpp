@@ -106,6 +106,12 @@ TEST_CASE("the smoke study through SLURM: the local pool's run ids and metrics b
   CHECK_THAT(read(d + "/again.txt"), !Contains("submitted"));
   CHECK(count(db, "SELECT COUNT(*) FROM scheduler_jobs") == arrays + 1);
 
+  // the local pool on the same database leaves them to their jobs
+  REQUIRE(wait_exit(start({CAMPAIGN_EXE, "run", study, "--preset", "smoke", "-j", "2", "-t", "1", "--db", db,
+                           "--work-dir", d + "/work", "--quiet-progress"}, d + "/local_same.txt")) == 0);
+  CHECK_THAT(read(d + "/local_same.txt"), Contains("7 run(s) are queued or running as SLURM jobs: left to them"));
+  CHECK_THAT(read(d + "/local_same.txt"), !Contains("started"));
+
   // status looks at the queue and records what finished
   REQUIRE(wait_exit(start({CAMPAIGN_EXE, "status", study, "--db", db, "--work-dir", d + "/work"}, d + "/status.txt")) ==
           0);
