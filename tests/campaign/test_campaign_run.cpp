@@ -36,8 +36,9 @@ matrix:
   product: {drive.slip: [0.1, 0.3, 0.5]}
 )";
 
-// The worker processes of the campaign whose work folder is `work` (from /proc).
-std::vector<pid_t> worker_pids(const std::string& work) {
+// The worker processes of the campaign whose work folder is `work` (from /proc) whose
+// run has written a checkpoint: killing one of them must resume it, not restart it.
+std::vector<pid_t> checkpointed_workers(const std::string& work) {
   std::vector<pid_t> out;
   for (const auto& e : fs::directory_iterator("/proc")) {
     const std::string name = e.path().filename();
@@ -45,8 +46,11 @@ std::vector<pid_t> worker_pids(const std::string& work) {
     std::string cmdline = read(e.path() / "cmdline");
     for (char& ch : cmdline)
       if (ch == '\0') ch = ' ';
-    if (cmdline.find(" worker run ") != std::string::npos && cmdline.find(work) != std::string::npos)
-      out.push_back(std::stoi(name));
+    if (cmdline.find(" worker run ") == std::string::npos || cmdline.find(work) == std::string::npos) continue;
+    const size_t at = cmdline.find(" --run-dir ");
+    if (at == std::string::npos) continue;
+    const std::string dir = cmdline.substr(at + 11, cmdline.find(' ', at + 11) - at - 11);
+    if (fs::exists(dir + "/checkpoint.h5")) out.push_back(std::stoi(name));
   }
   return out;
 }
@@ -107,7 +111,7 @@ TEST_CASE("a campaign killed with SIGKILL resumes inside its runs and matches an
   fs::create_directories(c);
   const pid_t coordinator_c = start(run_args(study, c), c + "/out.txt");
   REQUIRE(wait_for_checkpoint_in(c));
-  const std::vector<pid_t> workers = worker_pids(c + "/work");
+  const std::vector<pid_t> workers = checkpointed_workers(c + "/work");
   REQUIRE(!workers.empty());
   kill(workers.front(), SIGKILL);
   CHECK(wait_exit(coordinator_c) == 0);
