@@ -42,7 +42,7 @@ std::string queue_names() {
   return campaign::run_program({"squeue", "--me", "--noheader", "--array", "--format=%i %j %T"}).out;
 }
 
-// One slip drive on a coarse bed; `hold` seconds of it (about 3.7 s of work per
+// One slip drive on a coarse bed; `hold` seconds of it (about 3 s of work per
 // simulated second on one thread here).
 std::string study_file(const std::string& name, double hold, double slip, double bed_width = 0.2) {
   const std::string path = tmp(name + ".yaml");
@@ -166,9 +166,11 @@ TEST_CASE("a task cancelled mid-run is recorded as interrupted and resumes from 
 
 TEST_CASE("a task near its --time is signalled, checkpoints, and the next campaign run resumes it", "[slurm]") {
   require_scheduler();
-  // about 40 s of work on one thread: slurmctld checks time limits every 30 s, so with
-  // --time 1 and a 59 s margin the signal comes 1 to 31 s into the run
-  const std::string study = study_file("slurm_time_limit", 11.0, 0.2);
+  // slurmctld checks time limits every 30 s, so with --time 1 and a 59 s margin the
+  // signal comes 1 to 31 s into the task: the run must outlast that. 20 s simulated is
+  // about 58 s of work on one thread here (2.9 s per simulated second, 2026-12-17); a
+  // much faster engine would need a longer hold
+  const std::string study = study_file("slurm_time_limit", 20.0, 0.2);
   const std::string d = fresh_dir("slurm_time_limit");
   const std::string db = d + "/campaign.db";
   const pid_t first = start(slurm_run(study, d, {"--time", "1", "--signal-margin", "59"}), d + "/first.txt");
