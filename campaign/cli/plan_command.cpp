@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <map>
 #include <memory>
-#include <numeric>
 #include <thread>
 
 #include "cli/app.hpp"
@@ -96,37 +95,28 @@ void print_slurm_plan(const Study& study, const PlanOptions& o, const CostModel&
              cores, slots, walls.empty() ? 0.0 : *std::max_element(walls.begin(), walls.end()) / 3600);
 }
 
-std::map<std::string, RunStatus> stored_statuses(const std::string& db_path) {
-  std::map<std::string, RunStatus> out;
-  if (!std::filesystem::exists(db_path)) return out;
-  SqliteDb db = SqliteDb::open(db_path, OpenMode::ReadOnly);
-  Statement q = db.prepare("SELECT id, status FROM runs");
-  for (Statement& row : q.rows()) out[row.column_text(0)] = parse_run_status(row.column_text(1));
-  return out;
-}
-
 int plan(const PlanOptions& o, const CliStreams& io) {
   const std::optional<Study> loaded = load_study_or_report("plan", o.study, o.preset, io.err);
   if (!loaded) return 2;
   const Study& study = *loaded;
-  const auto statuses = stored_statuses(o.db);
-  const CostModel model = measured_cost_model(o.db);
+  std::map<std::string, RunStatus> statuses;
+  CostModel model;
+  if (std::filesystem::exists(o.db)) {
+    SqliteDb db = SqliteDb::open(o.db, OpenMode::ReadOnly);
+    statuses = run_statuses(db);
+    model = measured_cost_model(db);
+  }
   const std::filesystem::path beds = std::filesystem::path(o.work_dir) / "beds";
   Table t{{"run", "status", "bed", "sim s", "steps", "spheres~", "core-h~", "label"}, {}};
-  double core_seconds = 0;
-  int done = 0;
   for (const StudyRun& r : study.runs) {
     const auto it = statuses.find(r.id);
     const std::string status = it == statuses.end() ? "new" : std::string(status_text(it->second));
-    const terra::WheelTestParams& d = r.scene.drive;
-    const double sim = scheduled_time(r.scene), steps = sim / d.dt;
-    const double spheres = estimated_spheres(r.scene);
-    const double cost = model.core_seconds(r.scene);
-    if (it != statuses.end() && it->second == RunStatus::kDone) ++done;
-    else core_seconds += cost;
-    t.rows.push_back({r.id, status, r.bed_key.substr(0, 8), fmt::format("{:.2f}", sim), fmt::format("{:.0f}", steps),
-                      fmt::format("{:.0f}", spheres), fmt::format("{:.3f}", cost / 3600), r.label});
+    const RunCost cost = estimated_run_cost(r.scene, model);
+    t.rows.push_back({r.id, status, r.bed_key.substr(0, 8), fmt::format("{:.2f}", cost.simulated_seconds),
+                      fmt::format("{:.0f}", cost.steps), fmt::format("{:.0f}", cost.spheres),
+                      fmt::format("{:.3f}", cost.core_seconds / 3600), r.label});
   }
+  const PresetCost left = preset_cost(study, statuses, model);
   fmt::print(io.out, "study {} (preset {} of: {}) from {}\n", study.name, study.preset,
              fmt::join(study.presets, ", "), study.file);
   if (!study.description.empty()) fmt::print(io.out, "{}\n", study.description);
@@ -142,11 +132,10 @@ int plan(const PlanOptions& o, const CliStreams& io) {
              "{} runs ({} done, {} to run{}); {} beds ({} cached in {}, {} to build)\n"
              "estimated cost of the runs left: {:.2f} core-hours, about {:.0f} min on {} worker(s) "
              "(beds not included; {})\n",
-             study.runs.size(), done, study.runs.size() - done,
+             study.runs.size(), left.done, study.runs.size() - left.done,
              study.merged_duplicates ? fmt::format(", {} duplicates merged", study.merged_duplicates) : "",
-             bed_list.size(), cached, beds.string(), bed_list.size() - cached, core_seconds / 3600,
-             core_seconds / std::max(1, std::min(jobs, static_cast<int>(study.runs.size()) - done)) / 60, jobs,
-             model.source);
+             bed_list.size(), cached, beds.string(), bed_list.size() - cached, left.core_seconds_left / 3600,
+             estimated_wall_seconds(left, jobs) / 60, jobs, model.source);
   if (o.executor == "slurm") print_slurm_plan(study, o, model, statuses, io.out);
   return 0;
 }

@@ -79,6 +79,7 @@ class Coordinator {
     if (detached && not_run > 0)
       fmt::print(out_, "following: `campaign status {}`; resuming the follow: the same `campaign run` again; "
                        "cancelling: `campaign cancel {}`\n", study_.file, study_.file);
+    if (o_.report) o_.report(true);
     if (stopping_) return 130;
     if (submit_failed_ || failed_ > 0 || interrupted_left_ > 0) return 1;
     return detached || not_run == 0 ? 0 : 1;
@@ -179,7 +180,17 @@ class Coordinator {
       progress_.update(progress_state(), now());
       if (executor_->idle()) return false;
       if (executor_->detached() && !stopping_) return true;
+      report_if_due();
     }
+  }
+
+  // --report, while following: between polls, never inside a database write; at the
+  // first pass that goes on, then once per report_interval. run() writes it once more
+  // at the end, so a detached session (which leaves after its first pass) writes it once.
+  void report_if_due() {
+    if (!o_.report || now() - last_report_ < o_.report_interval) return;
+    last_report_ = now();
+    o_.report(false);
   }
 
   void handle(const ExecutorEvent& e) {
@@ -298,7 +309,7 @@ class Coordinator {
   std::vector<std::string> notes_;
   bool stopping_ = false, submit_failed_ = false;
   int done_ = 0, failed_ = 0, interrupted_ = 0, interrupted_left_ = 0;
-  double done_sim_ = 0, done_wall_ = 0;
+  double done_sim_ = 0, done_wall_ = 0, last_report_ = -1e300;
 };
 
 }  // namespace

@@ -13,6 +13,7 @@
 //   <work>/runs/<run id>/series.h5, checkpoint.h5
 //   <work>/slurm/<study>.<preset>.<stamp>/   job scripts of one submission
 #include <filesystem>
+#include <functional>
 #include <iosfwd>
 #include <string>
 
@@ -36,6 +37,12 @@ struct CampaignOptions {
   SlurmSettings slurm;                // partition, account, qos, time, mem, max_parallel, sbatch args
   bool detach = false;                // submit and return
   double poll_interval = 30.0;        // seconds between squeue calls
+  // Called by the coordinator's main loop between its polls, whichever the executor
+  // (never inside a database write): at the first pass that goes on following, then at
+  // most once per report_interval wall seconds, and once when the session ends (finished
+  // = true; detached, that is the only call). campaign run --report rewrites the report in it.
+  std::function<void(bool finished)> report;
+  double report_interval = 60.0;
 };
 
 std::filesystem::path run_dir(const CampaignOptions& o, const std::string& run_id);

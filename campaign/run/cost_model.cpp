@@ -2,12 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <numeric>
 #include <vector>
-
-#include "store/sqlite_db.hpp"
 
 namespace campaign {
 
@@ -25,10 +23,8 @@ double CostModel::core_seconds(const SceneFile& s) const {
   return core_seconds_per_step(estimated_spheres(s)) * scheduled_time(s) / s.drive.dt;
 }
 
-CostModel measured_cost_model(const std::string& db_path) {
+CostModel measured_cost_model(SqliteDb& db) {
   CostModel m;
-  if (!std::filesystem::exists(db_path)) return m;
-  SqliteDb db = SqliteDb::open(db_path, OpenMode::ReadOnly);
   Statement q = db.prepare(
       "SELECT r.soil_particles, COALESCE(NULLIF(r.cpu_seconds, 0), r.wall_seconds * r.threads) / (r.simulated_time / p.value) "
       "FROM runs r JOIN run_params p ON p.run_id = r.id AND p.name = 'drive.dt' "
@@ -54,8 +50,45 @@ CostModel measured_cost_model(const std::string& db_path) {
   double scatter = 0;
   for (size_t k = 0; k < x.size(); ++k) scatter += std::pow(y[k] - std::log(m.c) - m.alpha * x[k], 2);
   m.source = fmt::format("measured on {} done runs in {}: core-s per step = {:.3g} N^{:.2f}, scatter ×{:.2f}",
-                         x.size(), db_path, m.c, m.alpha, std::exp(std::sqrt(scatter / n)));
+                         x.size(), db.path(), m.c, m.alpha, std::exp(std::sqrt(scatter / n)));
   return m;
+}
+
+CostModel measured_cost_model(const std::filesystem::path& db_path) {
+  if (!std::filesystem::exists(db_path)) return {};
+  SqliteDb db = SqliteDb::open(db_path.string(), OpenMode::ReadOnly);
+  return measured_cost_model(db);
+}
+
+RunCost estimated_run_cost(const SceneFile& scene, const CostModel& model) {
+  RunCost cost{};
+  cost.simulated_seconds = scheduled_time(scene);
+  cost.steps = cost.simulated_seconds / scene.drive.dt;
+  cost.spheres = estimated_spheres(scene);
+  cost.core_seconds = model.core_seconds(scene);
+  return cost;
+}
+
+std::map<std::string, RunStatus> run_statuses(SqliteDb& db) {
+  std::map<std::string, RunStatus> out;
+  Statement q = db.prepare("SELECT id, status FROM runs");
+  for (Statement& row : q.rows()) out[row.column_text(0)] = parse_run_status(row.column_text(1));
+  return out;
+}
+
+PresetCost preset_cost(const Study& study, const std::map<std::string, RunStatus>& statuses,
+                       const CostModel& model) {
+  PresetCost cost{study.preset, static_cast<int>(study.runs.size()), 0, 0.0};
+  for (const StudyRun& r : study.runs) {
+    const auto it = statuses.find(r.id);
+    if (it != statuses.end() && it->second == RunStatus::kDone) ++cost.done;
+    else cost.core_seconds_left += model.core_seconds(r.scene);
+  }
+  return cost;
+}
+
+double estimated_wall_seconds(const PresetCost& cost, int workers) {
+  return cost.core_seconds_left / std::max(1, std::min(workers, cost.runs - cost.done));
 }
 
 }  // namespace campaign

@@ -1,9 +1,15 @@
 #pragma once
-// What a run should cost, before it runs: `campaign plan`'s estimate, and the default
-// time limit of `campaign run --executor slurm` (slurm_jobs.hpp).
+// What a run should cost, before it runs: `campaign plan`'s estimate per run, the
+// projection of the presets not yet run in `campaign report`, and the default time
+// limits of `campaign run --executor slurm` (slurm_jobs.hpp).
+#include <filesystem>
+#include <map>
 #include <string>
 
+#include "run/run_status.hpp"
 #include "scene/scene_file.hpp"
+#include "store/sqlite_db.hpp"
+#include "study/study.hpp"
 
 namespace campaign {
 
@@ -26,12 +32,35 @@ struct CostModel {
   std::string source = "no runs measured yet: assumed 5e6 sphere-steps per core-second";
   // Bed builds: the slowest wall seconds per sphere of the beds in the database (0: none).
   double bed_seconds_per_sphere = 0.0;
-  double core_seconds_per_step(double spheres) const;
+  [[nodiscard]] double core_seconds_per_step(double spheres) const;
   // The whole run: steps of the drive at the bed's estimated spheres.
-  double core_seconds(const SceneFile& s) const;
+  [[nodiscard]] double core_seconds(const SceneFile& s) const;
 };
 
-// Fitted to the database at db_path (the default model when it does not exist).
-CostModel measured_cost_model(const std::string& db_path);
+// Fitted to the database.
+CostModel measured_cost_model(SqliteDb& db);
+// Fitted to the database at db_path, opened read-only (the default model when it does not exist).
+CostModel measured_cost_model(const std::filesystem::path& db_path);
+
+// One run's estimate, as `campaign plan` lists it.
+struct RunCost {
+  double simulated_seconds, steps, spheres, core_seconds;
+};
+RunCost estimated_run_cost(const SceneFile& scene, const CostModel& model);
+
+// The status of every run in the database, by id.
+std::map<std::string, RunStatus> run_statuses(SqliteDb& db);
+
+// A preset's runs, how many are done (by id, in any study), and the estimated cost of the rest.
+struct PresetCost {
+  std::string preset;
+  int runs = 0, done = 0;
+  double core_seconds_left = 0.0;
+};
+PresetCost preset_cost(const Study& study, const std::map<std::string, RunStatus>& statuses,
+                       const CostModel& model);
+// Wall seconds for the rest on `workers` one-thread workers, each as fast as a core here
+// (no more workers than runs left).
+double estimated_wall_seconds(const PresetCost& cost, int workers);
 
 }  // namespace campaign

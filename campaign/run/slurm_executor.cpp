@@ -11,6 +11,7 @@
 #include <sstream>
 #include <thread>
 
+#include "report/atomic_file.hpp"
 #include "run/run_scene.hpp"
 #include "run/slurm_client.hpp"
 
@@ -56,12 +57,7 @@ std::filesystem::path shared_executable(const std::filesystem::path& work_dir) {
   const std::filesystem::path dir = work_dir / "bin", exe = dir / fmt::format("campaign-{:016x}", h);
   if (std::filesystem::exists(exe)) return exe;
   std::filesystem::create_directories(dir);
-  const std::filesystem::path tmp = exe.string() + "." + std::to_string(getpid());
-  std::ofstream(tmp, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  std::filesystem::permissions(tmp, std::filesystem::perms::owner_all | std::filesystem::perms::group_read |
-                                        std::filesystem::perms::group_exec | std::filesystem::perms::others_read |
-                                        std::filesystem::perms::others_exec);
-  std::filesystem::rename(tmp, exe);
+  write_file_atomically(exe, bytes, 0755);
   return exe;
 }
 
@@ -209,11 +205,7 @@ class SlurmExecutor final : public Executor {
 
   std::string sbatch(const SlurmJobSpec& j, const std::string& dependency) {
     std::filesystem::create_directories(j.script.parent_path());
-    {
-      std::ofstream f(j.script);
-      f << j.script_text;
-      if (!f) throw std::runtime_error("cannot write " + j.script.string());
-    }
+    write_file_atomically(j.script, j.script_text);
     std::vector<std::string> args = j.args;
     if (!dependency.empty()) args.push_back("--dependency=afterok:" + dependency);
     return client_.submit(args, j.script);

@@ -1,11 +1,8 @@
 #include "run/work_plan.hpp"
 
-#include <unistd.h>
-
-#include <fstream>
 #include <map>
-#include <stdexcept>
 
+#include "report/atomic_file.hpp"
 #include "run/run_scene.hpp"
 
 namespace campaign {
@@ -16,16 +13,10 @@ bool bed_cached(const std::filesystem::path& beds_dir, const StudyRun& run) {
 
 namespace {
 
-// temp file and rename: another campaign's bed job may be reading the old one
+// replaced whole: another campaign's bed job may be reading the old one
 std::filesystem::path write_scene(const std::filesystem::path& path, const SceneFile& scene) {
   std::filesystem::create_directories(path.parent_path());
-  const std::filesystem::path tmp = path.string() + "." + std::to_string(getpid());
-  {
-    std::ofstream f(tmp);
-    f << resolved_scene_yaml(scene);
-    if (!f) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  std::filesystem::rename(tmp, path);
+  write_file_atomically(path, resolved_scene_yaml(scene));
   return path;
 }
 
