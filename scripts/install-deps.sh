@@ -24,6 +24,12 @@ fi
 if [[ "${WHEELSOIL_WITH_BROWSER:-0}" == "1" ]]; then
   packages+=(chromium util-linux)
 fi
+# The tests of label slurm (ctest --preset slurm) and the worked example of "Running on a
+# cluster": a real one-node scheduler, which scripts/local-slurm.sh configures and starts.
+# Only where those run: .ci/run and scripts/local-slurm.sh ask for it with WHEELSOIL_WITH_SLURM=1.
+if [[ "${WHEELSOIL_WITH_SLURM:-0}" == "1" ]]; then
+  packages+=(slurm-wlm munge)
+fi
 # Optional extras: ParaView for scripts/render_snapshot.py (large); Debian's ParaView
 # renders through X only, so xvfb gives it a display on a headless machine.
 if [[ "${WHEELSOIL_WITH_PARAVIEW:-0}" == "1" ]]; then

@@ -30,17 +30,10 @@ export SLURM_CONF="$conf"
 say() { echo "local-slurm: $*"; }
 die() { echo "local-slurm: $*" >&2; exit 1; }
 
+# slurm-wlm and munge, from the project's one package list (install-deps.sh's
+# WHEELSOIL_WITH_SLURM extra); quiet, but its refusal (missing packages, not root) shows
 install_missing() {
-  local missing=()
-  for p in slurm-wlm munge; do
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-  done
-  (( ${#missing[@]} == 0 )) && return 0
-  [[ $(id -u) -eq 0 ]] || die "missing packages: ${missing[*]}; run as root"
-  say "installing ${missing[*]}"
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get -o DPkg::Lock::Timeout=600 update -qq
-  apt-get -o DPkg::Lock::Timeout=600 install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  WHEELSOIL_WITH_SLURM=1 "$(dirname "$0")/install-deps.sh" >/dev/null
 }
 
 # pid in pid file $1 if that process is alive, else nothing
