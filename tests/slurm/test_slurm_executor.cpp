@@ -90,10 +90,14 @@ TEST_CASE("the smoke study through SLURM: the local pool's run ids and metrics b
                            d + "/local.db", "--work-dir", d + "/local", "--quiet-progress"},
                           d + "/local.txt")) == 0);
 
-  // submitted and left: every run queued under a job id
-  REQUIRE(wait_exit(start(slurm_run(study, d, {"--preset", "smoke", "--detach"}), d + "/detach.txt")) == 0);
+  // submitted and left: every run queued under a job id; --report written once, after submitting
+  const std::string page = d + "/live.html";
+  REQUIRE(wait_exit(start(slurm_run(study, d, {"--preset", "smoke", "--detach", "--report", page}),
+                          d + "/detach.txt")) == 0);
   INFO(read(d + "/detach.txt"));
   CHECK_THAT(read(d + "/detach.txt"), Contains("submitted bed job") && Contains("submitted array"));
+  CHECK(occurrences(read(d + "/detach.txt"), "report: " + page + " (7 runs, ") == 1);
+  CHECK_THAT(read(page), Contains("<span class=\"st-queued\">7 queued</span>") && Contains("queued as job "));
   CHECK(count(db, "SELECT COUNT(*) FROM runs WHERE status = 'queued' AND executor = 'slurm' AND job_id LIKE '%\\_%' "
                   "ESCAPE '\\'") == 7);
   const int arrays = static_cast<int>(std::ceil(7.0 / max_array_size()));
@@ -117,8 +121,10 @@ TEST_CASE("the smoke study through SLURM: the local pool's run ids and metrics b
           0);
   CHECK_THAT(read(d + "/status.txt"), Contains("study smooth_slip_sweep preset smoke: 7 runs:"));
 
-  // following: a second coordinator on the same database is refused meanwhile
-  const pid_t follow = start(slurm_run(study, d, {"--preset", "smoke"}), d + "/follow.txt");
+  // following (the live report rewritten from the same loop as the local pool's): a second
+  // coordinator on the same database is refused meanwhile
+  const pid_t follow = start(slurm_run(study, d, {"--preset", "smoke", "--report", page, "--report-interval", "1"}),
+                             d + "/follow.txt");
   for (int i = 0; i < 200 && read(d + "/follow.txt").find("database") == std::string::npos; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   const pid_t second = start(slurm_run(study, d, {"--preset", "smoke"}), d + "/second.txt");
@@ -128,6 +134,8 @@ TEST_CASE("the smoke study through SLURM: the local pool's run ids and metrics b
   INFO(read(d + "/follow.txt"));
   CHECK(count(db, "SELECT COUNT(*) FROM runs WHERE status = 'done' AND attempts = 1 AND executor = 'slurm'") == 7);
   CHECK(count(db, "SELECT COUNT(*) FROM scheduler_jobs WHERE ended_at IS NULL") == 0);
+  CHECK_THAT(read(d + "/follow.txt"), Contains("report: " + page + " (7 runs, "));
+  CHECK_THAT(read(page), Contains("7 in all: <span class=\"st-done\">7 done</span>") && !Contains("queued as job"));
   // each run executed once: one worker start in one task log
   const auto starts = worker_starts(d + "/work");
   CHECK(starts.size() == 7);
