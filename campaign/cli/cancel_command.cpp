@@ -29,6 +29,7 @@ struct CancelOptions {
 // task squeue still shows (`others`): a bed job is cancelled only when no one else waits for it.
 void held_beds(SqliteDb& db, const std::string& study, const std::map<std::string, std::string>& live,
                std::set<std::string>& mine, std::set<std::string>& others) {
+  if (!has_scheduler_records(db)) return;
   Statement q = db.prepare(
       "SELECT r.bed_key, r.job_id, m.study = ? FROM runs r JOIN study_runs m ON m.run_id = r.id "
       "WHERE r.executor = 'slurm' AND r.status IN (?, ?)");

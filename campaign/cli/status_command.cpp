@@ -75,8 +75,10 @@ int status(const StatusOptions& o, const CliStreams& io) {
     fmt::print(io.out, "study {}: nothing recorded in {}\n", name, o.db);
     return 0;
   }
-  Statement q = db.prepare(
-      "SELECT status, COALESCE(error, ''), COALESCE(wall_seconds, 0), COALESCE(job_id, '') FROM runs WHERE id = ?");
+  // read-only, so a database from before schema 5 stays as it is: no job ids in it
+  const std::string job_id = has_scheduler_records(db) ? "COALESCE(job_id, '')" : "''";
+  Statement q = db.prepare("SELECT status, COALESCE(error, ''), COALESCE(wall_seconds, 0), " + job_id +
+                           " FROM runs WHERE id = ?");
   for (const auto& [preset, list] : runs) {
     std::map<RunStatus, int> count;
     double wall = 0;

@@ -15,6 +15,8 @@ double unix_now() {
 
 }  // namespace
 
+bool has_scheduler_records(SqliteDb& db) { return schema_version(db) >= kSchedulerSchema; }
+
 void record_job(SqliteDb& db, const SchedulerJob& j) {
   Statement s = db.prepare(
       "INSERT INTO scheduler_jobs(job_id, executor, kind, study, preset, bed_key, name, script, work_dir, tasks, "
@@ -33,6 +35,7 @@ void mark_job_ended(SqliteDb& db, const std::string& job_id) {
 
 std::vector<SchedulerJob> open_jobs(SqliteDb& db, const std::string& executor, const std::string& study,
                                     const std::string& preset) {
+  if (!has_scheduler_records(db)) return {};
   Statement q = db.prepare(
       "SELECT job_id, executor, kind, study, preset, COALESCE(bed_key, ''), name, script, work_dir, tasks, "
       "submitted_at FROM scheduler_jobs WHERE ended_at IS NULL AND executor = ? AND (? = '' OR study = ?) "
@@ -47,6 +50,7 @@ std::vector<SchedulerJob> open_jobs(SqliteDb& db, const std::string& executor, c
 }
 
 std::vector<HeldRun> held_runs(SqliteDb& db, const std::string& executor) {
+  if (!has_scheduler_records(db)) return {};
   Statement q = db.prepare(
       "SELECT id, COALESCE(job_id, ''), bed_key FROM runs WHERE executor = ? AND status IN (?, ?) ORDER BY id");
   q.bind(1, executor).bind(2, status_text(RunStatus::kQueued)).bind(3, status_text(RunStatus::kRunning));

@@ -10,6 +10,12 @@
 
 namespace campaign {
 
+// Schema 5 added what a scheduler holds (table scheduler_jobs, runs.executor and
+// runs.job_id). A database below it (a shipped one, opened read-only by status, cancel
+// or report, so not migrated) has none of it: no scheduler can hold its runs.
+constexpr int kSchedulerSchema = 5;
+[[nodiscard]] bool has_scheduler_records(SqliteDb& db);
+
 struct SchedulerJob {
   std::string job_id, executor, kind;  // kind: "bed" or "runs"
   std::string study, preset, bed_key, name, script, work_dir;
@@ -20,11 +26,11 @@ struct SchedulerJob {
 
 void record_job(SqliteDb& db, const SchedulerJob& job);
 void mark_job_ended(SqliteDb& db, const std::string& job_id);
-// The jobs not seen ended yet; of one study (all its presets when preset is empty), or of all.
+// The jobs not seen ended yet (none below schema 5); of one study (all its presets when preset is empty), or of all.
 std::vector<SchedulerJob> open_jobs(SqliteDb& db, const std::string& executor, const std::string& study = "",
                                     const std::string& preset = "");
 
-// A run the scheduler may still hold: status queued or running under `executor`.
+// A run the scheduler may still hold: status queued or running under `executor` (none below schema 5).
 struct HeldRun {
   std::string run_id, job_id, bed_key;
 };

@@ -149,3 +149,21 @@ TEST_CASE("schema 5 migrates a shipped database: rows and views kept, 'queued' a
   CHECK_THROWS_WITH(d.exec("INSERT INTO metrics(run_id, quantity, statistic, value) VALUES('nope', 'x', 'mean', 1)"),
                     Contains("FOREIGN KEY"));
 }
+
+TEST_CASE("status and plan read a shipped schema-4 database as it is: no job ids, nothing migrated",
+          "[campaign][store]") {
+  const std::string db = tmp("shipped_v4.db");
+  std::filesystem::remove(db);
+  std::filesystem::copy_file(std::string(WHEELSOIL_SOURCE_DIR) + "/results/campaign.db", db);
+  const std::string study = std::string(WHEELSOIL_SOURCE_DIR) + "/studies/rough_terrain.yaml";
+  const Cli status = run({"status", study, "--db", db});
+  INFO(status.out << status.err);
+  CHECK(status.code == 0);
+  CHECK_THAT(status.out, Contains("study rough_terrain preset default: 63 runs: 63 done"));
+  const Cli plan = run({"plan", study, "--preset", "paper", "--db", db});
+  INFO(plan.out << plan.err);
+  CHECK(plan.code == 0);
+  CHECK_THAT(plan.out, Contains("estimated cost of the runs left") && Contains("done runs in " + db));
+  campaign::SqliteDb d = campaign::SqliteDb::open(db, campaign::OpenMode::ReadOnly);
+  CHECK(campaign::schema_version(d) == 4);
+}

@@ -9,13 +9,13 @@
 #include <thread>
 
 #include "plot/figures.hpp"
+#include "store/scheduler_jobs.hpp"
 
 namespace campaign::html {
 
 namespace {
 
-constexpr int kSeriesSchema = 4;     // series_samples (store/schema.cpp)
-constexpr int kSchedulerSchema = 5;  // runs.job_id
+constexpr int kSeriesSchema = 4;  // series_samples (store/schema.cpp)
 constexpr std::size_t kLogLines = 20;  // of a failed run's log
 
 double value(Statement& row, int c) { return row.column_is_null(c) ? NAN : row.column_double(c); }
@@ -71,7 +71,7 @@ RunRecord run_record(Statement& row) {
 
 std::vector<RunRecord> read_runs(SqliteDb& db, const ReportInputs& in) {
   // runs.job_id exists from schema 5 on (a schema-4 database opened read-only stays 4)
-  const std::string job_id = schema_version(db) >= kSchedulerSchema ? "COALESCE(r.job_id, '')" : "''";
+  const std::string job_id = has_scheduler_records(db) ? "COALESCE(r.job_id, '')" : "''";
   Statement q = db.prepare(
       "SELECT m.run_id, m.label, r.status, COALESCE(r.error, ''), r.attempts, v.slip, v.amplitude, v.wavenumber, "
       "v.drawbar_pull, v.drawbar_pull_se, v.torque, v.torque_se, v.sinkage, v.sinkage_se, v.held_slip, "
