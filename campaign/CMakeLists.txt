@@ -3,6 +3,7 @@ add_library(campaign_core STATIC
   cli/app.cpp
   cli/exit_codes.cpp
   cli/output_path.cpp
+  cli/cancel_command.cpp
   cli/export_command.cpp
   cli/plan_command.cpp
   cli/plot_command.cpp
@@ -21,7 +22,6 @@ add_library(campaign_core STATIC
   plot/slip_curve.cpp
   plot/spreads.cpp
   report/accuracy_cost.cpp
-  report/cost_model.cpp
   report/html/html_table.cpp
   report/html/inline_svg.cpp
   report/html/report_figures.cpp
@@ -31,13 +31,25 @@ add_library(campaign_core STATIC
   report/paper_tables.cpp
   report/table.cpp
   run/coordinator.cpp
+  run/coordinator_lock.cpp
+  run/cost_model.cpp
+  run/ingest.cpp
+  run/local_executor.cpp
   run/outcome.cpp
+  run/progress_line.cpp
   run/run_scene.cpp
   scene/scene_checks.cpp
+  run/run_status.cpp
+  run/slurm_client.cpp
+  run/slurm_executor.cpp
+  run/slurm_jobs.cpp
+  run/subprocess.cpp
+  run/work_plan.cpp
   scene/scene_file.cpp
   store/campaign_store.cpp
   store/database_file.cpp
   store/schema.cpp
+  store/scheduler_jobs.cpp
   store/series_samples.cpp
   store/sqlite_db.cpp
   study/study.cpp

@@ -22,6 +22,7 @@ Subcommand add_plot_command(CLI::App& parent, const CliStreams& streams);
 Subcommand add_report_command(CLI::App& parent, const CliStreams& streams);
 Subcommand add_run_one_command(CLI::App& parent, const CliStreams& streams);
 Subcommand add_worker_command(CLI::App& parent, const CliStreams& streams);
+Subcommand add_cancel_command(CLI::App& parent, const CliStreams& streams);
 
 // The study of `file` at `preset` ("" for its default preset), or nothing after
 // printing "campaign <command>: file:line:column: ..." on err.
@@ -39,6 +40,10 @@ std::optional<std::string> study_name_or_report(const std::string& command, cons
 // presets into o for the cost projection (study: nullptr when given by name).
 bool prepare_report_or_report(const std::string& command, const Study* study, html::ReportOptions& o,
                               std::ostream& err);
+
+struct SlurmSettings;
+// The sbatch pass-through options of `campaign run` and `campaign plan --executor slurm`.
+void add_slurm_options(CLI::App& cmd, SlurmSettings& settings);
 
 // --db with its default (campaign.db in the working folder), for every command that reads it.
 void add_store_options(CLI::App& cmd, std::string& db);

@@ -35,7 +35,7 @@ RunOutcome outcome_of(const terra::WheelTestResult& r, const terra::WheelTestPar
   o.git_commit = wheelsoil::kGitCommit;
   char host[256] = {};
   if (gethostname(host, sizeof host - 1) == 0) o.host = host;
-  o.status = r.completed && r.tracking_ok ? "done" : "failed";
+  o.status = r.completed && r.tracking_ok ? RunStatus::kDone : RunStatus::kFailed;
   if (!r.completed) o.error = "stopped at t = " + std::to_string(r.simulated_time) + " s: " + r.status.message;
   else if (!r.tracking_ok) o.error = "controllers did not hold the drive: " + r.tracking_message;
   o.effects = r.effects;
@@ -72,7 +72,7 @@ void write_outcome(const std::filesystem::path& path, const RunOutcome& o) {
   e.SetDoublePrecision(17);
   e << YAML::BeginMap;
   e << YAML::Key << "run_id" << YAML::Value << o.run_id;
-  e << YAML::Key << "status" << YAML::Value << o.status;
+  e << YAML::Key << "status" << YAML::Value << std::string(status_text(o.status));
   e << YAML::Key << "error" << YAML::Value << o.error;
   e << YAML::Key << "effects" << YAML::Value << o.effects;
   e << YAML::Key << "soil_particles" << YAML::Value << o.soil_particles;
@@ -155,10 +155,10 @@ RunOutcome parse_outcome(const std::string& body, const std::filesystem::path& p
     RunOutcome o;
     o.read_from = path;
     o.run_id = n["run_id"].as<std::string>();
-    o.status = n["status"].as<std::string>();
-    if (o.status != "done" && o.status != "failed" && o.status != "interrupted")
-      throw wheelsoil::IntegrityError(path.string() + ": status '" + o.status +
-                                      "' is not done, failed or interrupted");
+    o.status = parse_run_status(n["status"].as<std::string>());
+    if (in_flight(o.status) || o.status == RunStatus::kPending)
+      throw wheelsoil::IntegrityError(path.string() + ": an outcome's status is done, failed or interrupted, not " +
+                                      n["status"].as<std::string>());
     o.error = n["error"].as<std::string>("");
     o.effects = n["effects"].as<std::string>("");
     o.soil_particles = n["soil_particles"].as<int>(0);
@@ -184,6 +184,8 @@ RunOutcome parse_outcome(const std::string& body, const std::filesystem::path& p
     return o;
   } catch (const YAML::Exception& e) {
     throw wheelsoil::IntegrityError(path.string() + ": malformed outcome file: " + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw wheelsoil::IntegrityError(path.string() + ": " + e.what());
   }
 }
 

@@ -9,6 +9,8 @@
 //   wheelsoil::AtomicFile out(path);
 //   write_everything_to(out.temp_path());
 //   out.commit();
+#include <sys/types.h>
+
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -35,8 +37,9 @@ class AtomicFile {
   bool committed_ = false;
 };
 
-// A whole text file, atomically (AtomicFile). Throws wheelsoil::Error (I/O).
-void write_file_atomically(const std::filesystem::path& path, std::string_view text);
+// A whole file, atomically (AtomicFile), with permissions `mode` less the umask (0755 for
+// a program). Throws wheelsoil::Error (I/O).
+void write_file_atomically(const std::filesystem::path& path, std::string_view text, mode_t mode = 0644);
 
 // Makes `path`'s data durable (fsync); throws wheelsoil::Error (I/O) naming it.
 void sync_file(const std::filesystem::path& path);

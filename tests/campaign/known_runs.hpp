@@ -12,7 +12,7 @@ namespace known_runs {
 // extremes around them; sinkage 10 ± 1 mm; a 3 s run averaged over 1 to 3 s.
 inline campaign::RunOutcome outcome(double dp, double torque) {
   campaign::RunOutcome o;
-  o.status = "done";
+  o.status = campaign::RunStatus::kDone;
   o.simulated_time = 3.0;
   o.window_start = 1.0;
   o.window_end = 3.0;

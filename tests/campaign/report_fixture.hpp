@@ -60,8 +60,8 @@ inline Files make(const std::string& name) {
     const bool rough = a > 0;
     if (rough && std::abs(a - 0.0065) < 1e-9 && std::abs(w - 32.2) < 1e-9 && slip > 0.1) continue;  // pending
     if (rough && std::abs(a - 0.0195) < 1e-9 && std::abs(w - 16.1) < 1e-9 && slip > 0.1) {
-      store.mark_running(r.id, 1);
-      store.record_failure(r.id, "failed", kFailure, 12.0, 11.5);
+      store.mark_started(r.id, campaign::RunStatus::kRunning, 1, "local");
+      store.record_failure(r.id, campaign::RunStatus::kFailed, kFailure, 12.0, 11.5);
       std::filesystem::create_directories(f.work / "runs" / r.id);
       std::ofstream log(f.work / "runs" / r.id / "log.txt");
       for (int k = 0; k < 30; ++k) log << "log line " << k << "\n";
@@ -78,7 +78,7 @@ inline Files make(const std::string& name) {
     o.git_commit = "abc1234";
     o.host = "testhost";
     o.soil_particles = 1000;
-    store.mark_running(r.id, 1);
+    store.mark_started(r.id, campaign::RunStatus::kRunning, 1, "local");
     store.record_outcome(r.id, o, 50 + 1000 * a);
     if (!rough && slip > 0.1) continue;  // done without series samples
     campaign::Transaction t(store.db());

@@ -37,7 +37,7 @@ std::string read_file(const std::filesystem::path& file) {
 // not done) and when each finished.
 std::string runs_key(const ReportModel& model) {
   std::string key;
-  for (const RunRecord& r : model.runs) key += fmt::format("{}:{}@{:.3f};", r.id, r.status, r.finished_at);
+  for (const RunRecord& r : model.runs) key += fmt::format("{}:{}@{:.3f};", r.id, status_text(r.status), r.finished_at);
   return key;
 }
 
@@ -87,14 +87,14 @@ const StudyFigures& ReportFigures::study_figures(SqliteDb& db, const ReportModel
 
 const ReportFigures::RunFigure& ReportFigures::run_figure(SqliteDb& db, const ReportModel& model,
                                                           const RunRecord& run) {
-  const std::string key = fmt::format("{}@{:.3f}", run.status, run.finished_at);
+  const std::string key = fmt::format("{}@{:.3f}", status_text(run.status), run.finished_at);
   auto& [drawn_from, cached] = runs_[run.id];
   if (drawn_from == key) return cached;
   cached = {};
   drawn_from = key;
   if (!run.has_series) {
-    cached.why = run.status == "done" ? "no series samples in the database for this run"
-                                      : "no series: the run is " + run.status;
+    cached.why = run.status == RunStatus::kDone ? "no series samples in the database for this run"
+                                                : fmt::format("no series: the run is {}", status_text(run.status));
     return cached;
   }
   const plot::Figure& f = *plot::find_figure(kRunFigure);

@@ -9,12 +9,13 @@
 #include <thread>
 
 #include "plot/figures.hpp"
+#include "store/scheduler_jobs.hpp"
 
 namespace campaign::html {
 
 namespace {
 
-constexpr int kSeriesSchema = 4;     // series_samples (store/schema.cpp)
+constexpr int kSeriesSchema = 4;  // series_samples (store/schema.cpp)
 constexpr std::size_t kLogLines = 20;  // of a failed run's log
 
 double value(Statement& row, int c) { return row.column_is_null(c) ? NAN : row.column_double(c); }
@@ -35,7 +36,7 @@ RunRecord run_record(Statement& row) {
   RunRecord r;
   r.id = row.column_text(0);
   r.label = row.column_text(1);
-  r.status = row.column_text(2);
+  r.status = parse_run_status(row.column_text(2));
   r.error = row.column_text(3);
   r.attempts = static_cast<int>(row.column_int64(4));
   r.slip = value(row, 5);
@@ -64,10 +65,13 @@ RunRecord run_record(Statement& row) {
   r.effects = row.column_text(31);
   r.experiment = row.column_text(32);
   r.has_series = row.column_int64(33) != 0;
+  r.job_id = row.column_text(34);
   return r;
 }
 
 std::vector<RunRecord> read_runs(SqliteDb& db, const ReportInputs& in) {
+  // runs.job_id exists from schema 5 on (a schema-4 database opened read-only stays 4)
+  const std::string job_id = has_scheduler_records(db) ? "COALESCE(r.job_id, '')" : "''";
   Statement q = db.prepare(
       "SELECT m.run_id, m.label, r.status, COALESCE(r.error, ''), r.attempts, v.slip, v.amplitude, v.wavenumber, "
       "v.drawbar_pull, v.drawbar_pull_se, v.torque, v.torque_se, v.sinkage, v.sinkage_se, v.held_slip, "
@@ -77,7 +81,7 @@ std::vector<RunRecord> read_runs(SqliteDb& db, const ReportInputs& in) {
       "COALESCE(r.host, ''), COALESCE(r.engine_version, ''), COALESCE(r.git_commit, ''), COALESCE(r.threads, 0), "
       "r.simulated_time, COALESCE(r.soil_particles, 0), COALESCE(r.wheel_members, 0), r.window_start, r.window_end, "
       "COALESCE(r.resumed_from_step, 0), COALESCE(r.effects, ''), r.experiment, "
-      "EXISTS (SELECT 1 FROM series_samples s WHERE s.run_id = r.id) "
+      "EXISTS (SELECT 1 FROM series_samples s WHERE s.run_id = r.id), " + job_id + " "
       "FROM study_runs m JOIN runs r ON r.id = m.run_id "
       "JOIN run_results v ON v.study = m.study AND v.preset = m.preset AND v.run_id = m.run_id "
       "WHERE m.study = ? AND m.preset = ? ORDER BY m.position");
@@ -90,7 +94,7 @@ std::vector<RunRecord> read_runs(SqliteDb& db, const ReportInputs& in) {
     params.bind(1, r.id);
     for (Statement& p : params.rows()) r.params.emplace_back(p.column_text(0), p.column_text(1));
     r.log_file = in.work_dir / "runs" / r.id / "log.txt";
-    if (r.status == "failed" || r.status == "interrupted") r.log_tail = last_lines(r.log_file, kLogLines);
+    if (r.status == RunStatus::kFailed || r.status == RunStatus::kInterrupted) r.log_tail = last_lines(r.log_file, kLogLines);
     runs.push_back(std::move(r));
   }
   return runs;

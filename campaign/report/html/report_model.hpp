@@ -9,7 +9,8 @@
 #include <vector>
 
 #include "report/accuracy_cost.hpp"
-#include "report/cost_model.hpp"
+#include "run/cost_model.hpp"
+#include "run/run_status.hpp"
 #include "report/paper_tables.hpp"
 #include "store/sqlite_db.hpp"
 #include "study/study.hpp"
@@ -17,7 +18,9 @@
 namespace campaign::html {
 
 struct RunRecord {
-  std::string id, label, status, error, experiment, tracking_message, host, engine_version, git_commit, effects;
+  std::string id, label, error, experiment, tracking_message, host, engine_version, git_commit, effects;
+  RunStatus status = RunStatus::kPending;
+  std::string job_id;  // the scheduler job of its last attempt (queued or run by SLURM), else empty
   int attempts = 0, threads = 0;
   int tracking_ok = -1;  // 1 held, 0 did not, -1 not recorded
   double slip, amplitude, wavenumber, held_slip;  // NaN when missing
@@ -44,7 +47,7 @@ struct ReportModel {
   std::string db_path;
   double generated_at = 0;  // unix seconds
   std::vector<RunRecord> runs;
-  std::map<std::string, int> counts;  // status -> runs
+  std::map<RunStatus, int> counts;  // status -> runs
   // the projection of the presets with runs left
   std::vector<PresetCost> projection;
   std::string cost_source;

@@ -40,7 +40,7 @@ td.within-2se, span.within-2se { color: #555;
   background: repeating-linear-gradient(45deg, #f4f4f4 0 4px, #d9d9d9 4px 6px); }
 small.paper { color: #b2182b; }
 .st-done { color: #1b7837; } .st-failed { color: #b2182b; font-weight: 600; }
-.st-interrupted { color: #b35806; } .st-running { color: #2166ac; } .st-pending { color: #777; }
+.st-interrupted { color: #b35806; } .st-running { color: #2166ac; } .st-queued { color: #4393c3; } .st-pending { color: #777; }
 figure.plot { margin: 10px 0 22px; }
 figure.plot svg { display: block; max-width: 100%; height: auto; border: 1px solid #e2e2e2; }
 figcaption { color: #444; font-size: 13px; max-width: 70em; }
@@ -102,7 +102,8 @@ std::string duration(double seconds) {
 
 std::string key_of(double v) { return std::isfinite(v) ? fmt::format("{:.9g}", v) : ""; }
 
-std::string status_class(const std::string& status) { return "st-" + status; }
+std::string status_class(RunStatus status) { return fmt::format("st-{}", status_text(status)); }
+std::string status_word(RunStatus status) { return std::string(status_text(status)); }
 
 // "0.1.0 at 9eb315d2 (40 runs), ..." from a value per run
 std::string counted(const std::vector<std::string>& values) {
@@ -183,10 +184,14 @@ class Page {
 
   std::string counts_html() const {
     std::string out = fmt::format("{} in all:", m_.runs.size());
-    for (const char* s : {"done", "failed", "interrupted", "running", "pending"}) {
+    using S = RunStatus;
+    for (const S s : {S::kDone, S::kFailed, S::kInterrupted, S::kRunning, S::kQueued, S::kPending}) {
       const auto it = m_.counts.find(s);
       const int n = it == m_.counts.end() ? 0 : it->second;
-      out += n > 0 ? fmt::format(" <span class=\"{}\">{} {}</span>", status_class(s), n, s) : fmt::format(" 0 {}", s);
+      // queued exists only with a scheduler: said when there are some
+      if (n == 0 && s == S::kQueued) continue;
+      out += n > 0 ? fmt::format(" <span class=\"{}\">{} {}</span>", status_class(s), n, status_text(s))
+                   : fmt::format(" 0 {}", status_text(s));
     }
     return out;
   }
@@ -223,14 +228,21 @@ class Page {
     t.header = {"run", "label", "status", "attempts", "reason"};
     std::string logs;
     for (const RunRecord& r : m_.runs) {
-      if (r.status == "done" || r.status == "pending") continue;
-      const std::string reason = r.status == "running" ? "running since " + utc(r.started_at) : r.error;
-      t.rows.push_back({link(r.id, "#run-" + r.id), plain(r.label), classed(r.status, status_class(r.status)),
-                        plain(std::to_string(r.attempts)), plain(reason.empty() ? "-" : reason)});
-      if (r.status == "failed" || r.status == "interrupted") logs += log_tail(r);
+      if (r.status == RunStatus::kDone || r.status == RunStatus::kPending) continue;
+      t.rows.push_back({link(r.id, "#run-" + r.id), plain(r.label), classed(status_word(r.status), status_class(r.status)),
+                        plain(std::to_string(r.attempts)), plain(reason(r))});
+      if (r.status == RunStatus::kFailed || r.status == RunStatus::kInterrupted) logs += log_tail(r);
     }
-    if (t.rows.empty()) return out + "<p class=\"note\">No run has failed or been interrupted; none is running.</p>\n";
+    if (t.rows.empty()) return out + "<p class=\"note\">No run has failed or been interrupted; none is running or queued.</p>\n";
     return out + render(t) + logs;
+  }
+
+  // The status table's last column: why a run failed or stopped, or where it is now.
+  static std::string reason(const RunRecord& r) {
+    const std::string job = r.job_id.empty() ? "" : " as job " + r.job_id;
+    if (r.status == RunStatus::kRunning) return "running since " + utc(r.started_at) + job;
+    if (r.status == RunStatus::kQueued) return "queued" + job + " since " + utc(r.started_at);
+    return r.error.empty() ? "-" : r.error;
   }
 
   static std::string log_tail(const RunRecord& r) {
@@ -342,7 +354,7 @@ class Page {
     for (const RunRecord& r : m_.runs) {
       const std::string tracking = r.tracking_ok < 0 ? "-" : r.tracking_ok ? "held" : "did not hold";
       t.rows.push_back({link(r.id, "#run-" + r.id), classed(r.label, "label"),
-                        classed(r.status, status_class(r.status)),
+                        classed(status_word(r.status), status_class(r.status)),
                         sorted_by(error_cell(r.drawbar_pull.mean, r.drawbar_pull.std_error, 2), r.drawbar_pull.mean),
                         sorted_by(error_cell(r.torque.mean, r.torque.std_error, 3), r.torque.mean),
                         sorted_by(error_cell(1e3 * r.sinkage.mean, 1e3 * r.sinkage.std_error, 2), r.sinkage.mean),
@@ -367,12 +379,12 @@ class Page {
   static std::string run_section(const RunRecord& r, const ReportFigures::RunFigure& figure) {
     std::string facts = fact("label", escape(r.label)) +
                         fact("status", fmt::format("<span class=\"{}\">{}</span>{}", status_class(r.status),
-                                                   escape(r.status), r.error.empty() ? "" : ": " + escape(r.error))) +
+                                                   status_text(r.status), r.error.empty() ? "" : ": " + escape(r.error))) +
                         fact("attempts", std::to_string(r.attempts)) +
                         fact("ran", escape(fmt::format("{} to {}, {} wall, {} CPU, {} thread(s) on {}", utc(r.started_at),
                                                        utc(r.finished_at), duration(r.wall_seconds),
                                                        duration(r.cpu_seconds), r.threads, r.host.empty() ? "-" : r.host)));
-    if (r.status == "done")
+    if (r.status == RunStatus::kDone)
       facts += fact("engine", escape(fmt::format("{} at commit {}", r.engine_version, r.git_commit))) +
                fact("simulated", escape(fmt::format("{:.3f} s; averaging window {:.3f} to {:.3f} s{}", r.simulated_time,
                                                     r.window_start, r.window_end,

@@ -1,4 +1,4 @@
-#include "report/cost_model.hpp"
+#include "run/cost_model.hpp"
 
 #include <fmt/format.h>
 
@@ -9,7 +9,19 @@
 
 namespace campaign {
 
+double estimated_spheres(const SceneFile& s) {
+  const double a = s.block.min_diameter, b = s.block.max_diameter;
+  const double d3 = b > a ? (b * b * b * b - a * a * a * a) / (4 * (b - a)) : a * a * a;
+  return 0.57 * s.bed.width * s.bed.length * s.bed.depth / (M_PI / 6 * d3);
+}
+
+double scheduled_time(const SceneFile& s) { return s.drive.rest_time + s.drive.ramp_time + s.drive.hold_time; }
+
 double CostModel::core_seconds_per_step(double spheres) const { return c * std::pow(spheres, alpha); }
+
+double CostModel::core_seconds(const SceneFile& s) const {
+  return core_seconds_per_step(estimated_spheres(s)) * scheduled_time(s) / s.drive.dt;
+}
 
 CostModel measured_cost_model(SqliteDb& db) {
   CostModel m;
@@ -22,6 +34,8 @@ CostModel measured_cost_model(SqliteDb& db) {
     x.push_back(std::log(row.column_double(0)));
     y.push_back(std::log(row.column_double(1)));
   }
+  Statement beds = db.prepare("SELECT MAX(build_seconds / particles) FROM beds WHERE particles > 0 AND build_seconds > 0");
+  if (beds.step() && !beds.column_is_null(0)) m.bed_seconds_per_sphere = beds.column_double(0);
   const double n = static_cast<double>(x.size());
   if (x.empty()) return m;
   const double mx = std::accumulate(x.begin(), x.end(), 0.0) / n, my = std::accumulate(y.begin(), y.end(), 0.0) / n;
@@ -40,37 +54,35 @@ CostModel measured_cost_model(SqliteDb& db) {
   return m;
 }
 
-double estimated_spheres(const SceneFile& s) {
-  // grain diameters uniform in [a, b]: E[d^3] = (b^4 - a^4) / (4 (b - a))
-  const double a = s.block.min_diameter, b = s.block.max_diameter;
-  const double d3 = b > a ? (b * b * b * b - a * a * a * a) / (4 * (b - a)) : a * a * a;
-  return 0.57 * s.bed.width * s.bed.length * s.bed.depth / (M_PI / 6 * d3);
+CostModel measured_cost_model(const std::filesystem::path& db_path) {
+  if (!std::filesystem::exists(db_path)) return {};
+  SqliteDb db = SqliteDb::open(db_path.string(), OpenMode::ReadOnly);
+  return measured_cost_model(db);
 }
 
 RunCost estimated_run_cost(const SceneFile& scene, const CostModel& model) {
-  const terra::WheelTestParams& d = scene.drive;
   RunCost cost{};
-  cost.simulated_seconds = d.rest_time + d.ramp_time + d.hold_time;
-  cost.steps = cost.simulated_seconds / d.dt;
+  cost.simulated_seconds = scheduled_time(scene);
+  cost.steps = cost.simulated_seconds / scene.drive.dt;
   cost.spheres = estimated_spheres(scene);
-  cost.core_seconds = model.core_seconds_per_step(cost.spheres) * cost.steps;
+  cost.core_seconds = model.core_seconds(scene);
   return cost;
 }
 
-std::map<std::string, std::string> run_statuses(SqliteDb& db) {
-  std::map<std::string, std::string> out;
+std::map<std::string, RunStatus> run_statuses(SqliteDb& db) {
+  std::map<std::string, RunStatus> out;
   Statement q = db.prepare("SELECT id, status FROM runs");
-  for (Statement& row : q.rows()) out[row.column_text(0)] = row.column_text(1);
+  for (Statement& row : q.rows()) out[row.column_text(0)] = parse_run_status(row.column_text(1));
   return out;
 }
 
-PresetCost preset_cost(const Study& study, const std::map<std::string, std::string>& statuses,
+PresetCost preset_cost(const Study& study, const std::map<std::string, RunStatus>& statuses,
                        const CostModel& model) {
   PresetCost cost{study.preset, static_cast<int>(study.runs.size()), 0, 0.0};
   for (const StudyRun& r : study.runs) {
     const auto it = statuses.find(r.id);
-    if (it != statuses.end() && it->second == "done") ++cost.done;
-    else cost.core_seconds_left += estimated_run_cost(r.scene, model).core_seconds;
+    if (it != statuses.end() && it->second == RunStatus::kDone) ++cost.done;
+    else cost.core_seconds_left += model.core_seconds(r.scene);
   }
   return cost;
 }
