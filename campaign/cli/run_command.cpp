@@ -13,6 +13,7 @@
 
 #include "cli/app.hpp"
 #include "cli/commands.hpp"
+#include "cli/exit_codes.hpp"
 #include "report/html/study_report.hpp"
 #include "run/coordinator.hpp"
 #include "run/slurm_client.hpp"
@@ -101,13 +102,15 @@ int run(RunOptions& o, const CliStreams& io) {
   if (!o.report.empty() && !(o.campaign.report = live_report(o, *study, io))) return 2;
   try {
     return run_campaign(*study, o.campaign, io.out, io.err);
+  } catch (const wheelsoil::Error& e) {  // a refused database, work dir or file: its category's code
+    return report_error("run", e, io.err);
   } catch (const SlurmError& e) {
     fmt::print(io.err, "campaign run: {}\n", e.what());
-    return 2;
+    return kExitBadInput;
   } catch (const std::runtime_error& e) {
     // another coordinator, a database on NFS: said, nothing started
     fmt::print(io.err, "campaign run: {}\n", e.what());
-    return 1;
+    return kExitRunsFailed;
   }
 }
 

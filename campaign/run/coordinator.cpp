@@ -10,6 +10,7 @@
 #include <fmt/ostream.h>
 #include <memory>
 #include <set>
+#include <span>
 #include <thread>
 
 #include "run/coordinator_lock.hpp"
@@ -19,6 +20,8 @@
 #include "run/progress_line.hpp"
 #include "run/run_scene.hpp"
 #include "run/slurm_executor.hpp"
+#include "store/database_file.hpp"
+#include "store/schema.hpp"
 #include "store/campaign_store.hpp"
 #include "store/scheduler_jobs.hpp"
 #include "terra/bed_file.hpp"
@@ -318,11 +321,16 @@ std::filesystem::path run_dir(const CampaignOptions& o, const std::string& run_i
   return o.work_dir / "runs" / run_id;
 }
 
+// A database refused before anything is made: no lock file, no folder, no bed.
+void check_database(const CampaignOptions& options) {
+  const std::span<const Migration> migrations = schema_migrations();
+  check_database_for_writing(options.db, migrations.empty() ? 0 : migrations.back().version);
+}
+
 int run_campaign(const Study& study, const CampaignOptions& options, std::ostream& out, std::ostream& err) {
+  check_database(options);
   if (options.executor == "slurm") {
-    const std::filesystem::path db_dir =
-        std::filesystem::absolute(options.db).parent_path();
-    std::filesystem::create_directories(db_dir);
+    const std::filesystem::path db_dir = std::filesystem::absolute(options.db).parent_path();
     if (const std::string fs = network_filesystem(db_dir); !fs.empty())
       throw std::runtime_error(fmt::format(
           "the database {} is on a network filesystem ({}), where SQLite's locking cannot be trusted: keep it on "
@@ -334,6 +342,7 @@ int run_campaign(const Study& study, const CampaignOptions& options, std::ostrea
 }
 
 bool settle_cluster_runs(const Study& study, const CampaignOptions& options, std::ostream& out) {
+  check_database(options);
   std::string holder;
   if (!CoordinatorLock::available(options.db, options.work_dir, holder)) {
     fmt::print(out, "({}: it records what finishes)\n", holder);

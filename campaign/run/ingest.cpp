@@ -6,12 +6,19 @@
 
 #include "run/outcome.hpp"
 
+#include "common/error.hpp"
+
 namespace campaign {
 
 bool Ingestor::ingest_done_leftover(const StudyRun& run) {
   const std::filesystem::path outcome = run_dir(run.id) / "outcome.yaml";
   if (!std::filesystem::exists(outcome)) return false;
-  const RunOutcome got = read_outcome(outcome);
+  RunOutcome got;
+  try {
+    got = read_outcome(outcome, run.id);
+  } catch (const wheelsoil::IntegrityError&) {
+    return false;  // damaged or another run's: moved aside by read_outcome, and the run is run again
+  }
   if (got.status != RunStatus::kDone) return false;
   store_.record_outcome(run.id, got, got.wall_seconds);
   return true;
@@ -31,7 +38,9 @@ Ingested Ingestor::record(const StudyRun& r, const AttemptEnd& e) {
     return fail(e.bed_failed ? RunStatus::kFailed : RunStatus::kInterrupted, e.how);
 
   const std::filesystem::path outcome_file = run_dir(r.id) / "outcome.yaml";
-  const std::optional<RunOutcome> outcome = attempt_outcome(outcome_file, e);
+  std::string refused;  // why an outcome file was not taken
+  const std::optional<RunOutcome> outcome = attempt_outcome(outcome_file, r.id, e, refused);
+  if (!refused.empty()) return fail(RunStatus::kFailed, refused);
   // a scheduler's task seen only once it had ended: the worker's own wall time
   const double wall = e.wall_seconds > 0 || !outcome ? e.wall_seconds : outcome->wall_seconds;
   if (outcome && outcome->status != RunStatus::kInterrupted) {
@@ -70,9 +79,16 @@ Ingested Ingestor::record(const StudyRun& r, const AttemptEnd& e) {
   return fail(RunStatus::kFailed, fmt::format("the worker {} without an outcome (log: {})", e.how, log));
 }
 
-std::optional<RunOutcome> Ingestor::attempt_outcome(const std::filesystem::path& file, const AttemptEnd& e) {
+std::optional<RunOutcome> Ingestor::attempt_outcome(const std::filesystem::path& file, const std::string& run_id,
+                                                    const AttemptEnd& e, std::string& refused) {
   if (!std::filesystem::exists(file)) return std::nullopt;
-  RunOutcome o = read_outcome(file);
+  RunOutcome o;
+  try {
+    o = read_outcome(file, run_id);
+  } catch (const wheelsoil::IntegrityError& bad) {
+    refused = std::string("its outcome was refused: ") + bad.what();
+    return std::nullopt;
+  }
   // a timeout is a failure, even though the stopped worker wrote its checkpoint
   if (e.cause == AttemptEnd::Cause::kTimedOut && o.status == RunStatus::kInterrupted) return std::nullopt;
   return o;

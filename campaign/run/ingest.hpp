@@ -35,7 +35,10 @@ class Ingestor {
 
  private:
   // The attempt's outcome file, unless missing or not to be trusted for this end.
-  static std::optional<RunOutcome> attempt_outcome(const std::filesystem::path& file, const AttemptEnd& e);
+  // The attempt's outcome file, if it has one; a damaged one or another run's is moved
+  // aside, and `refused` says why (the run fails with that reason; --retry-failed reruns it).
+  static std::optional<RunOutcome> attempt_outcome(const std::filesystem::path& file, const std::string& run_id,
+                                                   const AttemptEnd& e, std::string& refused);
   CampaignStore& store_;
   std::filesystem::path work_dir_;
   static constexpr int kMaxKills = 3;  // a run killed from outside more often than this in a session fails

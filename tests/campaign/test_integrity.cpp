@@ -67,7 +67,7 @@ fs::path only_bed(const fs::path& beds) {
 campaign::RunOutcome done_outcome(const std::string& id) {
   campaign::RunOutcome o;
   o.run_id = id;
-  o.status = "done";
+  o.status = campaign::RunStatus::kDone;
   o.metrics["torque"]["mean"] = 3.25;
   return o;
 }
