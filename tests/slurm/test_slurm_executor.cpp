@@ -4,6 +4,7 @@
 // no run executed twice; a task cancelled mid-run, and one signalled ahead of its time
 // limit, checkpoint and resume; a failed bed job fails its runs; `campaign cancel`
 // cancels only its own study's jobs.
+#include <algorithm>
 #include <signal.h>
 
 #include <catch2/catch.hpp>
@@ -44,6 +45,7 @@ std::string queue_names() {
 
 // One slip drive on a coarse bed; `hold` seconds of it (about 3 s of work per
 // simulated second on one thread here).
+// The window is the last second of the hold, or the whole of a shorter one (it must lie within it).
 std::string study_file(const std::string& name, double hold, double slip, double bed_width = 0.2) {
   const std::string path = tmp(name + ".yaml");
   std::ofstream(path) << "study: " << name << R"(
@@ -53,7 +55,7 @@ scene:
   bed: {width: )" << bed_width
                       << R"( m, length: 0.3 m, depth: 0.035 m, min_diameter: 8 mm, max_diameter: 16 mm, block_side: 0.05 m}
   drive: {forward_speed: 0.05 m/s, rest: 0.1 s, ramp: 0.05 s, hold: )"
-                      << hold << R"( s, window: 1 s, dt: 6e-5 s,
+                      << hold << R"( s, window: )" << std::min(hold, 1.0) << R"( s, dt: 6e-5 s,
           slip_tolerance: 0.3, speed_tolerance: 0.3}  # the machinery is tested here, not the physics
 matrix:
   product: {drive.slip: [)" << slip << R"(]}
@@ -195,7 +197,7 @@ TEST_CASE("a task near its --time is signalled, checkpoints, and the next campai
 
 TEST_CASE("a bed job that fails fails its runs with the bed's reason, not a hang", "[slurm]") {
   require_scheduler();
-  // a bed of its own (0.21 m wide), whose file cannot be written: a directory is in the way
+  // a bed of its own (0.21 m wide) that cannot be built: a directory is where its lock file goes
   const std::string study = study_file("slurm_bad_bed", 0.2, 0.2, 0.21);
   const std::string d = fresh_dir("slurm_bad_bed");
   const std::string db = d + "/campaign.db";
@@ -206,7 +208,7 @@ TEST_CASE("a bed job that fails fails its runs with the bed's reason, not a hang
   const std::string plan = read(plan_log);
   REQUIRE(std::regex_search(plan, m, std::regex("builds bed ([0-9a-f]+)")));
   const std::string key = m[1];
-  fs::create_directories(d + "/work/beds/" + key + ".h5.tmp");
+  fs::create_directories(d + "/work/beds/" + key + ".h5.lock");
 
   const pid_t run = start(slurm_run(study, d), d + "/run.txt");
   CHECK(wait_exit_within(run, 180) == 1);
