@@ -3,8 +3,11 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <tuple>
 
 #include "dem/material.hpp"
 #include "terra/wheel.hpp"
@@ -43,23 +46,45 @@ class SceneKeys {
   const YamlNode& root_;
 };
 
+constexpr double kMinMemberScale = 0.5;
+
 struct ControllerBound {
   double force = 0, torque = 0;
 };
 
-// k_v dt / m <= 1 and k_w dt / I_yy <= 1 (terra::run_wheel_test's refusal). The wheel is
-// built for its inertia only when a torque gain is given (0, the default, is automatic).
+// The wheel's moment of inertia about its axle, as terra::run_wheel_test computes it.
+// Building the wheel (93k members at member_scale 1, 4x that at 0.5) and summing its
+// inertia is by far the costliest step of reading a scene, and a study's runs share a
+// few wheels, so each is computed once per process. It depends on the type, member_scale
+// and mass only (the rest of WheelParams is the type's constant).
+double axle_inertia(const SceneFile& s) {
+  using Key = std::tuple<std::string, double, double>;
+  static std::mutex mutex;
+  static std::map<Key, double> computed;
+  constexpr std::size_t kMaxKept = 1024;
+  const Key key{s.wheel_type, s.wheel.member_scale, s.wheel.mass};
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (const auto it = computed.find(key); it != computed.end()) return it->second;
+  if (computed.size() >= kMaxKept) computed.clear();
+  const double inertia = terra::wheel_inertia(terra::build_wheel(s.wheel), s.wheel.mass)(1, 1);
+  computed.emplace(key, inertia);
+  return inertia;
+}
+
+// k_v dt / m <= 1 and k_w dt / I_yy <= 1 (terra::run_wheel_test's refusal). The wheel's
+// inertia is needed only when a torque gain is given (0, the default, is automatic).
 ControllerBound controller_bound(const SceneFile& s) {
   const double dt = s.drive.dt;
   ControllerBound b{s.wheel.mass / dt, INFINITY};
-  if (s.drive.gains.torque_per_spin_error > 0)
-    b.torque = terra::wheel_inertia(terra::build_wheel(s.wheel), s.wheel.mass)(1, 1) / dt;
+  if (s.drive.gains.torque_per_spin_error > 0) b.torque = axle_inertia(s) / dt;
   return b;
 }
 
 void check_wheel(const SceneFile& s, const SceneKeys& k) {
   k.range("wheel.mass", s.wheel.mass, 0.0, 1000.0, "kg", true);
-  k.range("wheel.member_scale", s.wheel.member_scale, 0.0, 10.0, "(times the paper's members)", true);
+  // below 0.5 the wheel has more than 4x the paper's members (0.05: 400x, 37 million),
+  // which no run can afford and which building it to check a gain would already not survive
+  k.range("wheel.member_scale", s.wheel.member_scale, kMinMemberScale, 10.0, "(times the paper's member size)");
 }
 
 void check_bed(const SceneFile& s, const SceneKeys& k) {
