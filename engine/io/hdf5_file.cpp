@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
 #include <optional>
 #include <type_traits>
 
@@ -112,6 +113,27 @@ struct Where {
     if (status < 0) fail(what, true);
   }
 };
+
+// A dataset's extent comes from its header, where a damaged or crafted file can declare
+// 10^11 values in a few bytes; reading allocates that many. So the extent must fit the
+// bytes the file holds for the dataset: all of them unfiltered, or zlib's largest ratio
+// (1032:1) times them when compressed (our writers write every value they extend to).
+void check_extent(const Where& at, hid_t dataset, hid_t stored_type, const std::vector<hsize_t>& shape) {
+  constexpr hsize_t kMaxDeflateRatio = 1032;
+  hsize_t bytes = H5Tget_size(stored_type);
+  for (const hsize_t n : shape) {
+    if (n != 0 && bytes > std::numeric_limits<hsize_t>::max() / n) at.fail("declares more values than can be counted");
+    bytes *= n;
+  }
+  if (bytes == 0) return;
+  const hsize_t stored = H5Dget_storage_size(dataset);
+  const Hid plist = at.checked(H5Dget_create_plist(dataset), H5Pclose, "cannot read creation properties");
+  const bool filtered = H5Pget_nfilters(plist.get()) > 0;
+  const bool fits = filtered ? bytes / kMaxDeflateRatio <= stored : bytes <= stored;
+  if (!fits)
+    at.fail(concat("declares ", std::to_string(bytes), " bytes of values but the file holds ", std::to_string(stored),
+                   filtered ? " compressed" : "", " bytes of them (a damaged or truncated dataset)"));
+}
 
 Where at_attribute(const std::string& file, std::string_view object, std::string_view key) {
   return {file, concat("attribute '", key, "' of ", quote(object))};
@@ -288,6 +310,7 @@ Hid Hdf5File::open_dataset(std::string_view name, ElementType type, int rank,
   std::vector<hsize_t> max_shape(shape.size());
   at.check(H5Sget_simple_extent_dims(space.get(), shape.data(), max_shape.data()),
            "cannot read dimensions");
+  check_extent(at, object.get(), stored.get(), shape);
   if (rank == 0 && max_shape[0] != H5S_UNLIMITED) {
     at.fail("dataset is not appendable (fixed first dimension)");
   }

@@ -229,6 +229,27 @@ TEST_CASE("errors name the file, the object and what failed", "[hdf5]") {
     CHECK_THAT(hdf5_error_from([&] { (void)file.read<std::int32_t>("counts"); }),
                Contains("'counts'") && Contains("holds 4-byte unsigned integer, read as int32"));
   }
+  SECTION("an extent the file does not hold is refused before it is allocated") {
+    {  // a chunked dataset of 10^11 doubles, none written: a valid file whose header a
+       // reader must not trust with an 800 GB allocation
+      const hid_t raw = H5Fopen(p.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+      const hsize_t count = 100000000000ULL, unlimited = H5S_UNLIMITED, chunk = 1024;
+      const hid_t space = H5Screate_simple(1, &count, &unlimited);
+      const hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
+      H5Pset_chunk(plist, 1, &chunk);
+      const hid_t dataset = H5Dcreate2(raw, "huge", H5T_IEEE_F64LE, space, H5P_DEFAULT, plist, H5P_DEFAULT);
+      REQUIRE(dataset >= 0);
+      H5Dclose(dataset);
+      H5Pclose(plist);
+      H5Sclose(space);
+      H5Fclose(raw);
+    }
+    const Hdf5File file = Hdf5File::open_read(path);
+    CHECK_THAT(hdf5_error_from([&] { (void)file.read<double>("huge"); }),
+               Contains("'huge'") && Contains("declares 800000000000 bytes of values but the file holds 0"));
+    CHECK(file.read<double>("bed/radii").size() == 2);  // what the file holds is read as before
+    CHECK(file.read_matrix<double>("bed/positions").rows == 2);
+  }
   SECTION("a group is not a dataset") {
     const Hdf5File file = Hdf5File::open_read(path);
     CHECK_THAT(hdf5_error_from([&] { (void)file.read<double>("bed"); }),
