@@ -24,8 +24,10 @@ for t in "${targets[@]}"; do
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 "$bin" -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
     -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -max_len=65536 -artifact_prefix="$findings/" \
     "$corpus" tests/fuzz/corpus/"$t" > "$log" 2>&1 || true
-  execs=$(grep -o 'exec/s[^,]*\|execs: [0-9]*' "$log" | tail -1 || true)
+  # fork mode prints "#N: cov: ... time: Ts ..." lines, N counting every job's executions
+  last=$(grep -E '^#[0-9]+: cov' "$log" | tail -1 || true)
+  execs=$(sed -nE 's/^#([0-9]+):.*/\1/p' <<<"$last")
+  fuzzed=$(sed -nE 's/.* time: ([0-9]+)s.*/\1/p' <<<"$last")
   faults=$(find "$findings" -type f \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' -o -name 'oom-*' \) | wc -l)
-  runs=$(grep -c "INFO: fuzzed for" "$log" || true)
-  echo "fuzz $t: ${seconds} s; $(grep -Eo 'stat::number_of_executed_units: [0-9]+' "$log" | tail -1 || echo "$execs"); faults found so far: $faults (log $log)"
+  echo "fuzz $t: ${fuzzed:-0} s fuzzed (of ${seconds} asked), ${execs:-0} executions; faults in $findings: $faults (log $log)"
 done
