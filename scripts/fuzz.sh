@@ -20,8 +20,12 @@ for t in "${targets[@]}"; do
   corpus=build/fuzz/corpus/$t findings=build/fuzz/findings/$t
   mkdir -p "$corpus" "$findings"
   log=build/fuzz/fuzz_$t.log
-  # ASan: leaks are findings too; UBSan stops at the first report (compiled in)
-  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 "$bin" -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
+  # ASan: leaks are findings too; UBSan stops at the first report (compiled in). A
+  # malloc too large to satisfy returns null as in a plain build (HDF5 checks it and
+  # fails the open); tests/fuzz/lsan.supp says which leak inside HDF5 is not ours, and
+  # needs the slow unwinder (libhdf5 has no frame pointers; it costs about a third).
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:allocator_may_return_null=1:fast_unwind_on_malloc=0 \
+  LSAN_OPTIONS=suppressions=tests/fuzz/lsan.supp "$bin" -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
     -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -max_len=65536 -artifact_prefix="$findings/" \
     "$corpus" tests/fuzz/corpus/"$t" > "$log" 2>&1 || true
   # fork mode prints "#N: cov: ... time: Ts ..." lines, N counting every job's executions

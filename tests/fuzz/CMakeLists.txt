@@ -15,5 +15,7 @@ foreach(name study scene bed checkpoint)
   target_link_libraries(${replay} PRIVATE campaign_core wheelsoil_options)
   add_test(NAME fuzz_replay.${name}
     COMMAND ${replay} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name} ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
-  set_tests_properties(fuzz_replay.${name} PROPERTIES LABELS fuzz TIMEOUT 300)
+  # under the sanitize preset, as scripts/fuzz.sh runs the targets
+  set_tests_properties(fuzz_replay.${name} PROPERTIES LABELS fuzz TIMEOUT 300 ENVIRONMENT
+    "ASAN_OPTIONS=allocator_may_return_null=1:fast_unwind_on_malloc=0;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 endforeach()
