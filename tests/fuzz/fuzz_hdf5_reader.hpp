@@ -5,8 +5,12 @@
 //          seals first, so HDF5's parser and the reader's own checks see them (a
 //          file that a broken writer sealed).
 // A refusal must be a wheelsoil::Error; anything else is a finding.
+#include <hdf5.h>
+
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "common/error.hpp"
@@ -34,6 +38,12 @@ int read_hdf5_input(const std::uint8_t* data, std::size_t size, const char* kind
     }
     read(file.path(), expected);
   } catch (const wheelsoil::Error&) {
+  }
+  // whether it read or refused, the reader must have closed every HDF5 identifier it
+  // opened: one left open keeps the file, and its metadata, in HDF5's cache
+  if (const ssize_t open = H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL); open != 0) {
+    std::fprintf(stderr, "%zd HDF5 identifiers left open by the %s reader\n", open, kind);
+    std::abort();
   }
   return 0;
 }
