@@ -30,7 +30,7 @@ add_library(terra STATIC
   terra/settle.cpp
   terra/soil_bed.cpp
   terra/bed_file.cpp terra/checkpoint_file.cpp
-  terra/wheel_test.cpp
+  terra/wheel_test.cpp terra/wheel_test_stepping.cpp terra/wheel_test_stats.cpp
   terra/early_stop.cpp
 )
 target_include_directories(terra PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -10,6 +10,7 @@
 #include "terra/soil_bed.hpp"
 #include "terra/wheel.hpp"
 #include "terra/wheel_test.hpp"
+#include "terra/wheel_test_series.hpp"
 #include "wheel_fixtures.hpp"
 
 namespace {
@@ -41,6 +42,22 @@ terra::WheelTestParams dig() {
 }
 
 }  // namespace
+
+TEST_CASE("the series columns are where their names say", "[terra][experiment]") {
+  // the series file, checkpoints and statistics are keyed by these names; code reads the
+  // columns through Column, so the two must agree entry by entry
+  using terra::Column;
+  const std::vector<std::pair<Column, std::string>> expected = {
+      {Column::kTime, "time"},       {Column::kDrawbarPull, "drawbar_pull"},
+      {Column::kTorque, "torque"},   {Column::kSinkage, "sinkage"},
+      {Column::kSlip, "slip"},       {Column::kX, "x"},
+      {Column::kZ, "z"},             {Column::kVx, "vx"},
+      {Column::kSpin, "spin"},       {Column::kContacts, "contacts"},
+      {Column::kSoilKineticEnergy, "soil_kinetic_energy"}, {Column::kWallPerSimSecond, "wall_per_sim_second"}};
+  REQUIRE(terra::wheel_test_columns().size() == terra::kColumnCount);
+  REQUIRE(expected.size() == terra::kColumnCount);
+  for (const auto& [column, name] : expected) CHECK(terra::column_name(column) == name);
+}
 
 TEST_CASE("slip drive: the controllers hold slip and speed, and torque and pull rise with slip",
           "[terra][experiment]") {
