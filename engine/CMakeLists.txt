@@ -16,7 +16,7 @@ add_library(dem STATIC
   dem/contact_batch.cpp
   dem/integrate.cpp
   dem/guards.cpp
-  dem/sleeping.cpp
+  dem/sleeping.cpp dem/sleep_wake_region.cpp
   dem/world.cpp
 )
 target_include_directories(dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -30,8 +30,9 @@ constexpr std::array<std::string_view, 21> kDriveKeys{
     "min_periods", "dt", "dt_fraction", "target_pull_error", "target_torque_error", "early_stop_check",
     "sample_interval", "slip_tolerance", "speed_tolerance", "report_times",
     "force_gain", "torque_gain"};
-constexpr std::array<std::string_view, 7> kSleepKeys{"enabled",       "still_speed", "still_time",   "wake_distance",
-                                                     "wake_speed",    "check_interval", "settled_start"};
+constexpr std::array<std::string_view, 9> kSleepKeys{"enabled",       "still_speed",    "still_time",
+                                                     "wake_distance", "wake_speed",     "check_interval",
+                                                     "settled_start", "wake_region",    "bulb_stress_fraction"};
 constexpr std::array<std::string_view, 2> kOutputKeys{"series", "snapshot_interval"};
 
 // Fails at `node` with its key named: "key 'bed.amplitude': must not be negative".
@@ -204,6 +205,23 @@ void read_drive(const YamlNode& drive, SceneFile& s) {
   s.block.dt = d.dt;
 }
 
+// sleep.wake_region: box (the default) or load_bulb, whose bulb_stress_fraction (0 or left
+// out: the engine's 0.1) must be a fraction in (0, 1)
+void read_wake_region(const YamlNode& sleep, dem::Sleeping& z) {
+  const std::string region = sleep.optional<std::string>("wake_region", "box");
+  if (region == "load_bulb") {
+    z.wake_region = dem::WakeRegion::kLoadBulb;
+  } else if (region != "box") {
+    fail_key(sleep.at("wake_region"), "unknown wake region '" + region + "' (expected box or load_bulb)");
+  }
+  const auto fraction = sleep.find("bulb_stress_fraction");
+  if (!fraction) return;
+  if (z.wake_region != dem::WakeRegion::kLoadBulb) fail_key(*fraction, "applies to wake_region: load_bulb only");
+  z.bulb_stress_fraction = quantity(*fraction, D::kNone);
+  if (!(z.bulb_stress_fraction >= 0 && z.bulb_stress_fraction < 1))
+    fail_key(*fraction, "must be a fraction of the contact pressure in (0, 1) (0: the engine's 0.1)");
+}
+
 // sleep: values left out (or 0) take the engine's defaults, from the grain size (dem::Sleeping)
 void read_sleep(const YamlNode& sleep, SceneFile& s) {
   sleep.check_keys(kSleepKeys);
@@ -222,6 +240,7 @@ void read_sleep(const YamlNode& sleep, SceneFile& s) {
                                                         {"check_interval", z.check_interval}};
   for (const auto& [key, value] : values)
     if (value < 0) fail_key(sleep.at(key), "must not be negative");
+  read_wake_region(sleep, z);
 }
 
 // bed.length: auto (see the header)
@@ -335,6 +354,10 @@ std::vector<std::pair<std::string, std::string>> physics_fields(const SceneFile&
                                  {"sleep.wake_speed", exact(z.wake_speed)},
                                  {"sleep.check_interval", exact(z.check_interval)},
                                  {"sleep.settled_start", z.settled_start ? "true" : "false"}});
+  // the load bulb only where chosen: a box scene keeps the id it had before the choice existed
+  if (const dem::Sleeping& z = d.sleeping; z.enabled && z.wake_region == dem::WakeRegion::kLoadBulb)
+    fields.insert(fields.end(), {{"sleep.wake_region", "load_bulb"},
+                                 {"sleep.bulb_stress_fraction", exact(z.bulb_stress_fraction)}});
   return fields;
 }
 

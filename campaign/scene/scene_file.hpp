@@ -17,8 +17,11 @@
 //         min_diameter: 4 mm, max_diameter: 8 mm, seed: 1}
 //   drive: {forward_speed: 0.1 m/s, slip: 0.05, rest: 0.5 s, ramp: 0.5 s, hold: 19 s, window: 10 s, dt: 3e-5}
 //   sleep: {enabled: false, still_speed: 0, still_time: 0, wake_distance: 0, wake_speed: 0,
-//           check_interval: 0, settled_start: true}   # sleeping soil (dem::Sleeping); 0: the
-//                                # engine's default; settled_start: the bed counts as still from t = 0
+//           check_interval: 0, settled_start: true,   # sleeping soil (dem::Sleeping); 0: the
+//           wake_region: box, bulb_stress_fraction: 0} # engine's default; settled_start: the bed
+//                                # counts as still from t = 0; wake_region: box | load_bulb (the
+//                                # pressure bulb under the contact patch too, to the isobar of
+//                                # bulb_stress_fraction of the patch's pressure, in (0, 1); 0: 0.1)
 //   outputs: {series: true, snapshot_interval: 0}
 //
 // The sleep fields are physics fields only when sleeping is enabled: a scene without

@@ -71,6 +71,12 @@ void resolve_sleeping(Scene& sc) {
   if (s.wake_distance <= 0) s.wake_distance = 4.0 * d;
   if (s.wake_speed <= 0) s.wake_speed = 5.0 * s.still_speed;
   if (s.check_interval <= 0) s.check_interval = sc.max_free_radius / 1.0;
+  if (s.wake_region == WakeRegion::kLoadBulb) {
+    if (s.bulb_stress_fraction == 0) s.bulb_stress_fraction = 0.1;
+    if (!(s.bulb_stress_fraction > 0 && s.bulb_stress_fraction < 1))
+      throw SceneError("sleeping: bulb_stress_fraction " + std::to_string(s.bulb_stress_fraction) +
+                       " is not a fraction of the contact pressure in (0, 1)");
+  }
 }
 
 std::string fmt_vec(const Vec3& v) {

@@ -76,10 +76,24 @@ struct EffectOverrides {
 // other held (sleeping or frozen) spheres are not listed, so it costs almost nothing.
 // Towards awake spheres it acts as a frozen sphere of its own mass (it pushes back, its
 // velocity is zero). It wakes when the box around a moving body's active members comes
-// within wake_distance (then all sleepers within 1.5 wake_distance wake at once), or
-// when an awake sphere faster than wake_speed touches it.
+// within wake_distance (then all sleepers within 1.5 wake_distance wake at once), or the
+// body's load bulb reaches it (wake_region kLoadBulb), or when an awake sphere faster than
+// wake_speed touches it.
 // The tangential history of a pair of two held spheres is dropped at the rebuild that
 // unlists it and restarts at zero when one wakes: part of what sleeping costs in accuracy.
+// Where a moving body keeps soil awake (Sleeping::wake_region).
+enum class WakeRegion {
+  // the box around the body's active members (those near soil), grown by wake_distance
+  kBox,
+  // that box, and the pressure bulb under the body's contact patch (the horizontal bounds
+  // of the soil's contact points on it): where Boussinesq's elastic half-space puts a
+  // vertical stress of at least bulb_stress_fraction of the patch's mean pressure, counted
+  // from the patch's lowest contact point (dem/sleep_wake_region.hpp). It follows the
+  // load, not the grain size: at the paper's grains, 4 d from the members left asleep soil
+  // the wheel's load reached, and sleepers, held in place, stiffened the bed (issue #15)
+  kLoadBulb,
+};
+
 // A value of 0 takes the default, from the largest free diameter d and gravity g:
 struct Sleeping {
   bool enabled = false;  // off: the step loop is exactly the one without this struct
@@ -110,6 +124,12 @@ struct Sleeping {
   // from moving bodies sleep at the first check instead of after still_time awake (on the
   // 2.5 m benchmark bed those first 0.11 s cost a fifth of the run)
   bool settled_start = false;
+  WakeRegion wake_region = WakeRegion::kBox;
+  // kLoadBulb: 0.1, the classical pressure bulb of foundation engineering (the isobar of
+  // a tenth of the contact pressure bounds the soil a footing compresses). Below a 70 x
+  // 160 mm patch (the MER wheel at the paper's sinkage) it lies 0.22 m deep: the whole
+  // 0.15 m bed under the wheel. Must be in (0, 1)
+  double bulb_stress_fraction = 0.0;
 };
 
 // Which implementation of the one contact evaluator runs the sphere and member pairs

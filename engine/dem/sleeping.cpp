@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "dem/sleep_wake_region.hpp"
+
 namespace dem {
 
 namespace {
@@ -12,14 +14,6 @@ namespace {
 // mm/s at the rim in the benchmark bed) while it goes nowhere; counting the spin (as the
 // still test once did) kept a third of a settled bed awake.
 double grain_speed(const State& st, int i) { return st.velocity[i].norm(); }
-
-// The box around a moving body's active members (those near soil), grown by the wake
-// distance. Members become active at a rebuild when a sphere, asleep or not, is within the
-// skin of them, so a body approaching the bed wakes it before it touches. The box does not
-// wrap across periodic faces.
-struct Reach {
-  Vec3 lo, hi;
-};
 
 }  // namespace
 
@@ -33,25 +27,7 @@ SleepChange update_sleep(const Scene& sc, State& st, const NeighborSearch& nb, d
   // a mean speed below still_speed over still_time; by displacement, not by the speed
   // at the check, so a caged grain rattling in place counts as still
   const double still_distance = cfg.still_speed * cfg.still_time;
-  std::vector<Reach> reaches;
-  for (size_t b = 0; b < sc.bodies.size(); ++b) {
-    const BodyState& bs = st.bodies[b];
-    const std::vector<int>& active = nb.active_members[b];
-    if (active.empty() || bs.velocity.norm() + bs.spin.norm() * sc.bodies[b].reach <= cfg.still_speed) continue;
-    Reach r{Vec3::Constant(1e300), Vec3::Constant(-1e300)};
-    for (const int m : active) {
-      r.lo = r.lo.cwiseMin(st.position[m] - Vec3::Constant(sc.radius[m]));
-      r.hi = r.hi.cwiseMax(st.position[m] + Vec3::Constant(sc.radius[m]));
-    }
-    reaches.push_back(r);
-  }
-  const auto near_moving_body = [&](int i, double distance) {
-    const Vec3 grow = Vec3::Constant(sc.radius[i] + distance);
-    for (const Reach& r : reaches)
-      if (((st.position[i] + grow).array() > r.lo.array()).all() && ((st.position[i] - grow).array() < r.hi.array()).all())
-        return true;
-    return false;
-  };
+  const SleepWakeRegion region(sc, st, nb);
   SleepChange change;
   const auto wake = [&](int i) {
     motion[i] = Motion::kFree;
@@ -78,23 +54,21 @@ SleepChange update_sleep(const Scene& sc, State& st, const NeighborSearch& nb, d
     }
   }
 
-  // 2. sleepers near a moving body: once one is within wake_distance, all within 1.5 times
-  // it wake, so a body advancing slowly wakes a slab every few checks, not a sliver at
-  // each (every wake costs a rebuild)
-  const double margin = 1.5 * cfg.wake_distance;
+  // 2. sleepers in a moving body's reach: once one is inside the trigger region, all in
+  // the slab wake (sleep_wake_region.hpp)
   bool body_wakes = false;
-  for (int i = 0; i < n && !reaches.empty() && !body_wakes; ++i)
-    body_wakes = motion[i] == Motion::kAsleep && near_moving_body(i, cfg.wake_distance);
+  for (int i = 0; i < n && !region.empty() && !body_wakes; ++i)
+    body_wakes = motion[i] == Motion::kAsleep && region.reaches(i, WakeExtent::kTrigger);
   for (int i = 0; i < n && body_wakes; ++i)
-    if (motion[i] == Motion::kAsleep && near_moving_body(i, margin)) wake(i);
+    if (motion[i] == Motion::kAsleep && region.reaches(i, WakeExtent::kSlab)) wake(i);
 
-  // 3. awake free spheres still for still_time, and beyond the margin of moving bodies, fall asleep
+  // 3. awake free spheres still for still_time, and outside the slab of moving bodies, fall asleep
   int awake = 0, asleep = 0;
   for (int i = 0; i < n; ++i) {
     if (motion[i] == Motion::kFrozen || motion[i] == Motion::kRetired) continue;
     // shortest image: a rebuild wraps a grain that crossed a periodic face
     const bool in_place = nb.wrap.distance_sq(st.position[i], book.anchor[i]) <= still_distance * still_distance;
-    const bool still = motion[i] == Motion::kFree && in_place && !near_moving_body(i, margin);
+    const bool still = motion[i] == Motion::kFree && in_place && !region.reaches(i, WakeExtent::kSlab);
     if (motion[i] == Motion::kFree && !still) {  // the clock starts again, from here
       book.still_time[i] = 0.0;
       book.anchor[i] = st.position[i];

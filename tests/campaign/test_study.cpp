@@ -137,6 +137,30 @@ TEST_CASE("run ids hash the physics fields and survive a resolved round trip", "
     CHECK_THROWS_WITH(load_study(write_file("bad.yaml", std::string(kBase) + "  sleep: {enabled: true, nap: 1}\n")),
                       Contains("nap"));
   }
+  SECTION("the load-bulb wake region enters the id only when chosen, and is checked") {
+    const auto scene_of = [](const std::string& name, const std::string& sleep) {
+      return load_study(write_file(name, std::string(kBase) + "  sleep: " + sleep + "\n")).runs.at(0);
+    };
+    const auto box = scene_of("box.yaml", "{enabled: true}");
+    CHECK(scene_of("box2.yaml", "{enabled: true, wake_region: box}").id == box.id);
+    CHECK(box.scene.drive.sleeping.wake_region == dem::WakeRegion::kBox);
+    CHECK_THAT(campaign::run_key_text(box.scene), !Contains("wake_region") && !Contains("bulb"));
+    const auto bulb = scene_of("bulb.yaml", "{enabled: true, wake_region: load_bulb}");
+    CHECK(bulb.scene.drive.sleeping.wake_region == dem::WakeRegion::kLoadBulb);
+    CHECK(bulb.id != box.id);
+    CHECK_THAT(campaign::run_key_text(bulb.scene), Contains("sleep.wake_region=load_bulb"));
+    const auto tenth = scene_of("tenth.yaml", "{enabled: true, wake_region: load_bulb, bulb_stress_fraction: 20 %}");
+    CHECK(tenth.scene.drive.sleeping.bulb_stress_fraction == Approx(0.2));
+    CHECK(tenth.id != bulb.id);
+    const std::string path = write_file("resolved_bulb.yaml", campaign::resolved_scene_yaml(tenth.scene));
+    CHECK(campaign::run_id(campaign::load_scene_file(path)) == tenth.id);
+    CHECK_THROWS_WITH(scene_of("bad_region.yaml", "{enabled: true, wake_region: sphere}"),
+                      Contains("bad_region.yaml") && Contains("wake_region") && Contains("box or load_bulb"));
+    CHECK_THROWS_WITH(scene_of("bad_fraction.yaml", "{enabled: true, wake_region: load_bulb, bulb_stress_fraction: 1.5}"),
+                      Contains("bulb_stress_fraction") && Contains("(0, 1)"));
+    CHECK_THROWS_WITH(scene_of("box_fraction.yaml", "{enabled: true, bulb_stress_fraction: 0.1}"),
+                      Contains("load_bulb only"));
+  }
 }
 
 TEST_CASE("product, zip, rows, set and exclude combine as documented", "[study]") {

@@ -10,3 +10,4 @@ wheelsoil_add_test(test_checkpoint_file LABEL terra SOURCES test_checkpoint_file
 wheelsoil_add_test(test_wheel_resume LABEL terra SOURCES test_wheel_resume.cpp LIBS terra)
 wheelsoil_add_test(test_early_stop LABEL terra SOURCES test_early_stop.cpp LIBS terra)
 wheelsoil_add_test(test_pinned_state_hashes LABEL terra SOURCES test_pinned_state_hashes.cpp LIBS terra)
+wheelsoil_add_test(test_sleeping_drive LABEL terra SOURCES test_sleeping_drive.cpp LIBS terra)
