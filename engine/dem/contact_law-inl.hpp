@@ -48,6 +48,20 @@ DEM_KERNEL V3<typename L::V> select(typename L::M m, const V3<typename L::V>& a,
 template <class L>
 DEM_KERNEL V3<typename L::V> zero3() { return {L::splat(0.0), L::splat(0.0), L::splat(0.0)}; }
 
+// What the energy ledger (dem/energy_ledger.cpp) reads of one evaluation besides its
+// forces: the sub-models' intermediate values. The contact loops pass none, and these
+// empty calls vanish from their code (the same instructions with or without them).
+struct NoProbe {
+  template <class... A>
+  DEM_KERNEL void geometry(const A&...) {}
+  template <class... A>
+  DEM_KERNEL void normal(const A&...) {}
+  template <class... A>
+  DEM_KERNEL void tangential(const A&...) {}
+  template <class... A>
+  DEM_KERNEL void rolling(const A&...) {}
+};
+
 // eq. 1: scalar normal force along n, F_n = kn p d - gamma_n v_n (not clipped at zero).
 template <class V>
 DEM_KERNEL V hertz_normal(V kn_p, V gamma_n, V d, V v_n) { return kn_p * d - gamma_n * v_n; }
@@ -56,17 +70,19 @@ DEM_KERNEL V hertz_normal(V kn_p, V gamma_n, V d, V v_n) { return kn_p * d - gam
 // tangent plane, with the Coulomb limit. When `advance` is set the history is advanced by
 // v_t dt, projected, and truncated to the limit when sliding; the set-up evaluation
 // before the first step leaves it alone (as LIGGGHTS does). Returns the tangential force on i.
-template <class L>
+template <class L, class Probe = NoProbe>
 DEM_KERNEL V3<typename L::V> tangential_history(V3<typename L::V>& shear, const V3<typename L::V>& v_t,
                                                 const V3<typename L::V>& n, typename L::V kt_p,
                                                 typename L::V gamma_t, typename L::V mu_c,
-                                                typename L::V f_normal, double dt, bool advance) {
+                                                typename L::V f_normal, double dt, bool advance,
+                                                Probe&& probe = Probe{}) {
   using V = typename L::V;
   V3<V> s = shear;
   if (advance) {
     s = s + v_t * L::splat(dt);
     s = s - n * dot(s, n);  // keep the history in the current tangent plane
   }
+  const V3<V> s_advanced = s;
   const V3<V> f_spring = L::neg(kt_p) * s;
   const V f_limit = mu_c * L::abs(f_normal);
   const V f_spring_sq = squared_norm(f_spring);
@@ -78,6 +94,7 @@ DEM_KERNEL V3<typename L::V> tangential_history(V3<typename L::V>& shear, const 
     f_t = select<L>(sliding, f_capped, f_t);
     s = select<L>(sliding, neg<L>(f_capped) / kt_p, s);
   }
+  probe.tangential(shear, s_advanced, s, sliding);  // the history before, advanced, and after
   if (advance) shear = s;
   return f_t;
 }
@@ -152,12 +169,13 @@ struct NormalTangential {
 
 // eqs. 1-4 once the geometry is known: overlap d along n, R*, m*, the relative velocity
 // of the centres, and the spins' lever sum (R_i - d/2) w_i + (R_j - d/2) w_j (§1b).
-template <class L, bool kRestitution>
+template <class L, bool kRestitution, class Probe>
 DEM_KERNEL NormalTangential<L> normal_and_tangential(const Coefficients<L>& c, typename L::V m_eff,
                                                      typename L::V r_eff, typename L::V d,
                                                      const V3<typename L::V>& n, const V3<typename L::V>& v_rel,
                                                      const V3<typename L::V>& lever_spin,
-                                                     V3<typename L::V>& shear, double dt, bool advance) {
+                                                     V3<typename L::V>& shear, double dt, bool advance,
+                                                     Probe&& probe) {
   using V = typename L::V;
   const V p = L::sqrt(r_eff * d);
   const V kn_p = c.kn * p, kt_p = c.kt * p;
@@ -168,7 +186,8 @@ DEM_KERNEL NormalTangential<L> normal_and_tangential(const Coefficients<L>& c, t
   out.f_elastic = kn_p * d;
   out.f_n = hertz_normal(kn_p, gamma_n, d, v_n);
   const V3<V> v_t = v_rel - v_n * n - cross(lever_spin, n);
-  out.f_t = tangential_history<L>(shear, v_t, n, kt_p, gamma_t, c.mu_c, out.f_n, dt, advance);
+  probe.normal(d, kn_p, kt_p, gamma_n, gamma_t, v_n, v_t);
+  out.f_t = tangential_history<L>(shear, v_t, n, kt_p, gamma_t, c.mu_c, out.f_n, dt, advance, probe);
   return out;
 }
 
@@ -207,10 +226,10 @@ DEM_KERNEL PairGeometry<L> pair_geometry(const Side<L>& i, const Side<L>& j, con
   return g;
 }
 
-template <class L, bool kCohesion, bool kRolling, bool kRestitution>
+template <class L, bool kCohesion, bool kRolling, bool kRestitution, class Probe = NoProbe>
 DEM_KERNEL PairResult<L> evaluate_pair(const Side<L>& i, const Side<L>& j, const PairGeometry<L>& g,
                                        const Coefficients<L>& c, const V3<typename L::V>& shear_before,
-                                       double dt, bool advance) {
+                                       double dt, bool advance, Probe&& probe = Probe{}) {
   using V = typename L::V;
   PairResult<L> out;
   out.touching = g.touching;
@@ -225,9 +244,10 @@ DEM_KERNEL PairResult<L> evaluate_pair(const Side<L>& i, const Side<L>& j, const
   const V r_eff = i.radius * j.radius * inv_mass_sum * inv_both;
   const V m_eff = rsum * inv_both;
   const V lever_i = i.radius - L::splat(0.5) * d, lever_j = j.radius - L::splat(0.5) * d;
+  probe.geometry(n, lever_i, lever_j);
   V3<V> shear = shear_before;
   const NormalTangential<L> nt = normal_and_tangential<L, kRestitution>(
-      c, m_eff, r_eff, d, n, i.v - j.v, lever_i * i.w + lever_j * j.w, shear, dt, advance);
+      c, m_eff, r_eff, d, n, i.v - j.v, lever_i * i.w + lever_j * j.w, shear, dt, advance, probe);
   out.f = nt.f_n * n + nt.f_t;
   if constexpr (kCohesion) out.f = out.f - (c.kc * sjkr_contact_area<L>(r, inv_r, i.radius, j.radius)) * n;
   const V3<V> n_x_ft = cross(n, nt.f_t);
@@ -235,6 +255,7 @@ DEM_KERNEL PairResult<L> evaluate_pair(const Side<L>& i, const Side<L>& j, const
   out.t_j = L::neg(lever_j) * n_x_ft;
   if constexpr (kRolling) {
     const V3<V> t_roll = cdt_rolling_torque<L>(i.w - j.w, n, c.mu_r, nt.f_elastic, r_eff);
+    probe.rolling(t_roll);
     out.t_i = out.t_i + t_roll;
     out.t_j = out.t_j - t_roll;
   }
@@ -271,25 +292,30 @@ struct WallResult {
   V3<typename L::V> shear;
 };
 
-template <class L, bool kCohesion, bool kRolling, bool kRestitution>
+template <class L, bool kCohesion, bool kRolling, bool kRestitution, class Probe = NoProbe>
 DEM_KERNEL WallResult<L> evaluate_wall(const Side<L>& i, const WallGeometry<L>& g, const V3<typename L::V>& normal,
                                        const V3<typename L::V>& wall_velocity, const Coefficients<L>& c,
-                                       const V3<typename L::V>& shear_before, double dt, bool advance) {
+                                       const V3<typename L::V>& shear_before, double dt, bool advance,
+                                       Probe&& probe = Probe{}) {
   using V = typename L::V;
   WallResult<L> out;
   const V h = g.h, d = g.d;
   out.touching = g.touching;
   const V m_eff = L::splat(1.0) / i.inv_mass;
   const V lever = i.radius - L::splat(0.5) * d;
+  probe.geometry(normal, lever, L::splat(0.0));
   V3<V> shear = shear_before;
   const NormalTangential<L> nt = normal_and_tangential<L, kRestitution>(c, m_eff, i.radius, d, normal,
                                                                          i.v - wall_velocity, lever * i.w, shear,
-                                                                         dt, advance);
+                                                                         dt, advance, probe);
   out.f_n = nt.f_n;
   if constexpr (kCohesion) out.f_n = out.f_n - c.kc * sjkr_wall_contact_area<L>(i.radius, h);
   out.f = out.f_n * normal + nt.f_t;
   out.t_lever = L::neg(lever) * cross(normal, nt.f_t);
-  if constexpr (kRolling) out.t_roll = cdt_rolling_torque<L>(i.w, normal, c.mu_r, nt.f_elastic, i.radius);
+  if constexpr (kRolling) {
+    out.t_roll = cdt_rolling_torque<L>(i.w, normal, c.mu_r, nt.f_elastic, i.radius);
+    probe.rolling(out.t_roll);
+  }
   out.overlap_ratio = d / i.radius;
   out.shear = select<L>(out.touching, shear, zero3<L>());
   return out;
