@@ -17,6 +17,7 @@ add_library(dem STATIC
   dem/integrate.cpp
   dem/guards.cpp
   dem/sleeping.cpp
+  dem/energy_ledger.cpp
   dem/world.cpp
 )
 target_include_directories(dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

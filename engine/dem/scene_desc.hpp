@@ -132,6 +132,11 @@ struct Numerics {
   bool retire_escaped = false;
   Sleeping sleeping;
   ContactKernel contact_kernel = ContactKernel::kVector;  // not physics: results are the same
+  // The energy ledger (dem/energy_ledger.hpp, World::energy): kinetic, gravitational and
+  // stored energy, the work of walls and bodies' inputs, what damping, sliding and rolling
+  // dissipate. Not physics either: the trajectory is the same to the bit with it on; off
+  // (the default), it costs nothing.
+  bool energy_ledger = false;
 };
 
 struct SceneDesc {

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "dem/energy_account.hpp"
 #include "dem/sleep_tally.hpp"
 #include "dem/types.hpp"
 
@@ -71,6 +72,7 @@ struct State {
   SleepClocks sleep;
   std::vector<BodyState> bodies;
   std::vector<WallState> walls;
+  EnergyAccount energy;  // the energy ledger's sums (Numerics::energy_ledger; zero when off)
   double time = 0.0;
   std::int64_t step = 0;
 

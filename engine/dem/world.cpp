@@ -38,6 +38,10 @@ void World::setup() {
   neighbors_.build(scene_, state_, threads_);
   contacts_ = compute_forces(scene_, state_, neighbors_, work_, /*advance_history=*/false, threads_);
   apply_body_forces();
+  if (scene_.numerics.energy_ledger) {
+    ledger_ = std::make_unique<EnergyLedger>();
+    ledger_->restart(scene_, state_, neighbors_);
+  }
 }
 
 void World::apply_body_forces() {
@@ -51,6 +55,7 @@ void World::apply_body_forces() {
 void World::set_controller(Controller controller) {
   controller_ = std::move(controller);
   apply_body_forces();
+  if (ledger_) ledger_->inputs_changed(scene_, state_);
 }
 
 StepStatus World::step() {
@@ -83,14 +88,21 @@ StepStatus World::step() {
   // unlisted at the next rebuild, or at every 8th check at the latest (rebuilds cost O(N))
   bool relist = false;
   if (sleep_every_ > 0 && state_.step % sleep_every_ == 0) {
+    const double kinetic = ledger_ ? sphere_kinetic_energy() : 0.0;
     const SleepChange c = update_sleep(scene_, state_, neighbors_, static_cast<double>(sleep_every_) * dt);
     relist = c.woke > 0 || (c.fell_asleep > 0 && state_.sleep.tally.checks % 8 == 0);
+    if (ledger_) ledger_->removed(state_, kinetic - sphere_kinetic_energy());  // sleepers stop
   }
   if (relist || neighbors_.needs_rebuild(scene_, state_, drift.max_shift_sq))
     neighbors_.build(scene_, state_, threads_);
   lap(times_.neighbors);
 
   // 4. contact forces (the history advances here, once per step)
+  if (ledger_) {
+    lap(times_.neighbors);
+    ledger_->before_forces(scene_, state_, neighbors_);
+    lap(times_.energy);
+  }
   contacts_ = compute_forces(scene_, state_, neighbors_, work_, /*advance_history=*/true, threads_);
   lap(times_.forces);
 
@@ -105,6 +117,10 @@ StepStatus World::step() {
   state_.step += 1;
   state_.time += dt;
   lap(times_.integrate);
+  if (ledger_) {
+    ledger_->after_step(scene_, state_);
+    lap(times_.energy);
+  }
 
   // 7. guards
   StepStatus status;
@@ -146,6 +162,7 @@ int World::retire_escaped_spheres() {
 }
 
 void World::retire(int i) {
+  if (ledger_) ledger_->removed(state_, EnergyLedger::sphere_kinetic(scene_, state_, i));
   state_.motion[i] = Motion::kRetired;
   state_.contact_inv_mass[i] = 0.0;
   state_.velocity[i].setZero();
@@ -221,6 +238,7 @@ void World::load_checkpoint(const Checkpoint& c) {
         state_.motion[i] == Motion::kRetired ? 0.0 : scene_.compiled_contact_inv_mass(static_cast<int>(i));
   neighbors_.collect_active_spheres(scene_, state_);  // of the checkpoint's frozen and sleeping
   contacts_ = c.contacts;
+  if (ledger_) ledger_->restart(scene_, state_, neighbors_);
 }
 
 void World::sync_all_members() {
@@ -236,6 +254,11 @@ double World::sphere_kinetic_energy() const {
     e += 0.5 * m * state_.velocity[i].squaredNorm() + 0.5 * inertia * state_.spin[i].squaredNorm();
   }
   return e;
+}
+
+std::optional<EnergyReport> World::energy() const {
+  if (!ledger_) return std::nullopt;
+  return ledger_->report(scene_, state_);
 }
 
 namespace {

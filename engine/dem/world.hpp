@@ -6,8 +6,11 @@
 //
 #include <cstdint>
 #include <functional>
+#include <memory>
+#include <optional>
 
 #include "dem/checkpoint.hpp"
+#include "dem/energy_ledger.hpp"
 #include "dem/forces.hpp"
 #include "dem/guards.hpp"
 #include "dem/neighbors.hpp"
@@ -19,7 +22,8 @@ namespace dem {
 // Wall seconds spent in each stage of the step loop since construction.
 struct StageTimes {
   double integrate = 0, members = 0, neighbors = 0, forces = 0, bodies = 0, guards = 0;
-  double total() const { return integrate + members + neighbors + forces + bodies + guards; }
+  double energy = 0;  // the energy ledger's passes (Numerics::energy_ledger)
+  double total() const { return integrate + members + neighbors + forces + bodies + guards + energy; }
 };
 
 class World {
@@ -55,6 +59,8 @@ class World {
   double sphere_kinetic_energy() const;
   // FNV-1a hash of the whole state, contact history included (determinism tests).
   std::uint64_t state_hash() const;
+  // The energy ledger now (dem/energy_ledger.hpp); empty unless Numerics::energy_ledger.
+  std::optional<EnergyReport> energy() const;
 
   // Everything stepping changes (dem/checkpoint.hpp). A World of the same scene
   // description and thread count that loads it steps on bit for bit as this one
@@ -78,6 +84,7 @@ class World {
   ForceWorkspace work_;
   ContactSummary contacts_;
   Controller controller_;
+  std::unique_ptr<EnergyLedger> ledger_;  // null unless Numerics::energy_ledger
   int threads_ = 1;
   std::int64_t sleep_every_ = 0;  // steps between sleep/wake decisions; 0: sleeping off
   StageTimes times_;
