@@ -4,6 +4,7 @@
 #include <fmt/ostream.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 #include <ostream>
@@ -24,6 +25,7 @@ struct RunOneOptions {
   std::string out_dir = "runs";
   std::string bed_cache = ".campaign/beds";
   double checkpoint_interval = 0.0;
+  bool energy = false;
 };
 
 void print_stats(std::ostream& out, const terra::WheelTestResult& r) {
@@ -36,6 +38,16 @@ void print_stats(std::ostream& out, const terra::WheelTestResult& r) {
                name, st.mean, st.std_error, st.stddev, st.min, st.p25, st.p50, st.p75, st.max);
 }
 
+// The energy ledger at the end (dem/energy_ledger.hpp): every term, the balance, the residual.
+void print_energy(std::ostream& out, const dem::EnergyReport& e) {
+  fmt::print(out, "energy ledger at t = {:.4f} s (J):\n", e.time);
+  for (const auto& [name, value] : e.lines()) fmt::print(out, "  {:<20} {:>14.6e}\n", name, value);
+  fmt::print(out, "  E - E0 = {:.6e}, work in {:.6e}, dissipated {:.6e}, model terms {:.6e}; residual {:.3e} "
+             "({:.2e} of {:.4e} J exchanged)\n",
+             e.mechanical() - e.account.initial, e.work_in(), e.dissipated(), e.model_change(), e.residual(),
+             e.residual() / std::max(e.scale(), 1e-300), e.scale());
+}
+
 int run_one(const RunOneOptions& o, const CliStreams& io) {
   SceneFile s;
   try {
@@ -44,6 +56,7 @@ int run_one(const RunOneOptions& o, const CliStreams& io) {
     fmt::print(io.err, "campaign run-one: {}\n", e.what());
     return 2;
   }
+  if (o.energy) s.drive.energy_ledger = true;
   const int threads = o.threads;
   const terra::SoilBed bed =
       obtain_bed(s, o.bed_cache, threads, [&io](const std::string& line) { fmt::print(io.out, "{}\n", line); });
@@ -86,6 +99,7 @@ int run_one(const RunOneOptions& o, const CliStreams& io) {
     fmt::print(io.out, "sleeping: mean awake fraction {:.4f} over {} checks; {} fell asleep, {} woke\n",
                r.sleep.mean_awake_fraction(), r.sleep.checks, r.sleep.fell_asleep, r.sleep.woke);
   if (!r.completed) {
+    if (r.energy) print_energy(io.out, *r.energy);
     fmt::print(io.err, "campaign run-one: the run stopped: {}\n", r.status.message);
     return 3;
   }
@@ -95,6 +109,7 @@ int run_one(const RunOneOptions& o, const CliStreams& io) {
       fmt::print(io.out, "{} at t = {} s: {:.5g}\n", name, s.drive.report_times[k], values[k]);
   fmt::print(io.out, "tracking: {} ({})\n", r.tracking_ok ? "held" : "NOT HELD", r.tracking_message);
   if (s.write_series) fmt::print(io.out, "time series: {}\n", (run.run_dir / "series.h5").string());
+  if (r.energy) print_energy(io.out, *r.energy);
   return r.tracking_ok ? 0 : 4;
 }
 
@@ -110,6 +125,8 @@ Subcommand add_run_one_command(CLI::App& parent, const CliStreams& streams) {
   cmd->add_option("--bed-cache", o->bed_cache, "folder of cached soil beds (one HDF5 file per bed key)");
   cmd->add_option("--checkpoint-interval", o->checkpoint_interval,
                   "wall seconds between checkpoints in the run folder (0: none); a rerun resumes from one");
+  cmd->add_flag("--energy", o->energy,
+                "keep the energy ledger (as the scene's outputs.energy: true) and print it at the end");
   return {cmd, [o, &streams]() { return run_one(*o, streams); }};
 }
 

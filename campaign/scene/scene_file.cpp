@@ -32,7 +32,7 @@ constexpr std::array<std::string_view, 21> kDriveKeys{
     "force_gain", "torque_gain"};
 constexpr std::array<std::string_view, 7> kSleepKeys{"enabled",       "still_speed", "still_time",   "wake_distance",
                                                      "wake_speed",    "check_interval", "settled_start"};
-constexpr std::array<std::string_view, 2> kOutputKeys{"series", "snapshot_interval"};
+constexpr std::array<std::string_view, 3> kOutputKeys{"series", "snapshot_interval", "energy"};
 
 // Fails at `node` with its key named: "key 'bed.amplitude': must not be negative".
 [[noreturn]] void fail_key(const YamlNode& node, const std::string& why) {
@@ -263,6 +263,7 @@ SceneFile load_scene(const YamlNode& root) {
     outputs->check_keys(kOutputKeys);
     s.write_series = outputs->optional<bool>("series", true);
     s.snapshot_interval = quantity_or(*outputs, "snapshot_interval", D::kTime, 0.0);
+    s.drive.energy_ledger = outputs->optional<bool>("energy", false);  // not physics: not in the run id
   }
   check_scene(s, root);  // ranges and cross-checks, before anything is built
   return s;
@@ -405,6 +406,7 @@ std::string resolved_scene_yaml(const SceneFile& s) {
   for (const auto& [section, lines] : sections) os << section << ":\n" << lines;
   os << "outputs:\n  series: " << (s.write_series ? "true" : "false") << "\n  snapshot_interval: "
      << exact(s.snapshot_interval) << "\n";
+  if (s.drive.energy_ledger) os << "  energy: true\n";
   return os.str();
 }
 

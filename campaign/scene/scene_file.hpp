@@ -19,7 +19,8 @@
 //   sleep: {enabled: false, still_speed: 0, still_time: 0, wake_distance: 0, wake_speed: 0,
 //           check_interval: 0, settled_start: true}   # sleeping soil (dem::Sleeping); 0: the
 //                                # engine's default; settled_start: the bed counts as still from t = 0
-//   outputs: {series: true, snapshot_interval: 0}
+//   outputs: {series: true, snapshot_interval: 0, energy: false}  # energy: the energy ledger,
+//                                # its terms as series columns (WheelTestParams::energy_ledger)
 //
 // The sleep fields are physics fields only when sleeping is enabled: a scene without
 // it keeps the run id it had before the section existed.

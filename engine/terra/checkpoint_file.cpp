@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
 #include <utility>
 
 #include "common/atomic_file.hpp"
@@ -189,6 +190,7 @@ void write_checkpoint(const std::filesystem::path& path, const dem::Checkpoint& 
                                                   static_cast<double>(sleep.tally.checks),
                                                   sleep.tally.awake_fraction_sum});
     }
+    if (st.energy.started) f.write("/energy/account", st.energy.values());  // the energy ledger: only when on
     for (const auto& [name, values] : extras) f.write("/extras/" + name, values);
     f.write_attribute("/", "fingerprint", fingerprint);
     f.write_attribute("/", "format", kFormat);
@@ -297,6 +299,13 @@ LoadedCheckpoint read_verified(const std::filesystem::path& path, const std::str
     const std::vector<double> tally = in.values<double>("/sleep/tally", 4);
     sleep.tally = {static_cast<std::int64_t>(tally[0]), static_cast<std::int64_t>(tally[1]),
                    static_cast<std::int64_t>(tally[2]), tally[3]};
+  }
+  if (f.has("/energy")) {
+    try {
+      st.energy = dem::EnergyAccount::from_values(in.values<double>("/energy/account", std::nullopt));
+    } catch (const std::invalid_argument& e) {
+      in.fail(std::string("'/energy/account': ") + e.what());
+    }
   }
   st.time = in.attribute<double>("time");
   st.step = in.attribute<std::int64_t>("step");

@@ -65,7 +65,7 @@ namespace {
 
 // The measured quantities, one column each (PAPER.md §5). Forces and torques are
 // averaged over the steps of each sample interval; poses are instantaneous.
-const std::vector<SeriesColumn>& columns() {
+const std::vector<SeriesColumn>& measured_columns() {
   static const std::vector<SeriesColumn> c = {
       {"time", "s", "simulated time"},
       {"drawbar_pull", "N", "minus the controller's longitudinal force (PAPER.md §5), interval mean"},
@@ -80,6 +80,15 @@ const std::vector<SeriesColumn>& columns() {
       {"soil_kinetic_energy", "J", "kinetic energy of the free soil"},
       {"wall_per_sim_second", "s/s", "wall seconds per simulated second so far"},
   };
+  return c;
+}
+
+// With the energy ledger, its terms follow (dem::EnergyReport::lines, at the sample).
+std::vector<SeriesColumn> columns(bool energy) {
+  std::vector<SeriesColumn> c = measured_columns();
+  if (energy)
+    for (const auto& [name, value] : dem::EnergyReport{}.lines())
+      c.push_back({"energy_" + name, "J", "energy ledger (dem/energy_ledger.hpp): " + name});
   return c;
 }
 
@@ -127,6 +136,7 @@ dem::SceneDesc wheel_scene(const SoilBed& bed, const WheelSpec& wheel, const Whe
   d.effects = p.effects;
   d.numerics.sleeping = p.sleeping;
   d.numerics.contact_kernel = p.contact_kernel;
+  d.numerics.energy_ledger = p.energy_ledger;
   return d;
 }
 
@@ -191,7 +201,8 @@ WheelTestResult run_wheel_test(const SoilBed& bed, const WheelSpec& wheel, const
     b.external_torque = dem::Vec3(0, control.torque, 0);
   });
 
-  std::vector<std::vector<double>> series(columns().size());
+  const std::vector<SeriesColumn> column_set = columns(p.energy_ledger);
+  std::vector<std::vector<double>> series(column_set.size());
   const double total = p.rest_time + p.ramp_time + p.hold_time;
   const double dt = sc.numerics.dt;
   const auto steps = static_cast<std::int64_t>(std::llround(total / dt));
@@ -222,7 +233,7 @@ WheelTestResult run_wheel_test(const SoilBed& bed, const WheelSpec& wheel, const
     world.load_checkpoint(loaded.world);
     const std::int64_t step = world.state().step;
     for (size_t c = 0; c < series.size(); ++c)
-      series[c] = std::move(fetch("series_" + columns()[c].name, static_cast<size_t>(step / per_sample)));
+      series[c] = std::move(fetch("series_" + column_set[c].name, static_cast<size_t>(step / per_sample)));
     const std::vector<double>& sums = fetch("accumulators", 4);
     sum_force = sums[0];
     sum_torque = sums[1];
@@ -238,7 +249,7 @@ WheelTestResult run_wheel_test(const SoilBed& bed, const WheelSpec& wheel, const
 
   std::optional<TimeSeriesWriter> writer;
   if (out.series) {
-    writer.emplace(*out.series, columns(), TimeSeriesOptions{.identity = out.series_identity});
+    writer.emplace(*out.series, column_set, TimeSeriesOptions{.identity = out.series_identity});
     std::vector<double> row(series.size());
     for (size_t k = 0; k < series[0].size(); ++k) {  // the samples before a resume
       for (size_t c = 0; c < series.size(); ++c) row[c] = series[c][k];
@@ -253,7 +264,7 @@ WheelTestResult run_wheel_test(const SoilBed& bed, const WheelSpec& wheel, const
 
   auto extras = [&](double wall) {
     CheckpointExtras x;
-    for (size_t c = 0; c < series.size(); ++c) x["series_" + columns()[c].name] = series[c];
+    for (size_t c = 0; c < series.size(); ++c) x["series_" + column_set[c].name] = series[c];
     x["accumulators"] = {sum_force, sum_torque, sum_v, sum_w};
     x["control"] = {control.force, control.torque};
     x["snapshot_times"] = snapshots ? snapshots->times() : std::vector<double>{};
@@ -274,6 +285,7 @@ WheelTestResult run_wheel_test(const SoilBed& bed, const WheelSpec& wheel, const
   result.status = {};
   for (std::int64_t s = world.state().step + 1; s <= steps; ++s) {
     result.status = world.step();
+    result.worst_overlap_ratio = std::max(result.worst_overlap_ratio, world.last_contacts().worst_overlap_ratio);
     if (!result.status.ok()) break;
     const dem::BodyState& b = world.state().bodies[0];
     sum_force += control.force;
@@ -285,20 +297,22 @@ WheelTestResult run_wheel_test(const SoilBed& bed, const WheelSpec& wheel, const
       const double n = static_cast<double>(per_sample);
       const double t = world.state().time, v = sum_v / n, w = sum_w / n;
       const double wall = wall_before + omp_get_wtime() - wall_start;
-      const double row[] = {t,
-                            drawbar_pull(sum_force / n),
-                            sum_torque / n,
-                            sinkage(bed.params.profile, b.position.x(), b.position.z(), r),
-                            w != 0.0 ? slip(r, w, v) : 0.0,
-                            b.position.x(),
-                            b.position.z(),
-                            v,
-                            w,
-                            static_cast<double>(b.contacts),
-                            world.sphere_kinetic_energy(),
-                            wall / t};
+      std::vector<double> row = {t,
+                                 drawbar_pull(sum_force / n),
+                                 sum_torque / n,
+                                 sinkage(bed.params.profile, b.position.x(), b.position.z(), r),
+                                 w != 0.0 ? slip(r, w, v) : 0.0,
+                                 b.position.x(),
+                                 b.position.z(),
+                                 v,
+                                 w,
+                                 static_cast<double>(b.contacts),
+                                 world.sphere_kinetic_energy(),
+                                 wall / t};
+      if (const std::optional<dem::EnergyReport> e = world.energy())
+        for (const auto& [name, value] : e->lines()) row.push_back(value);
       for (size_t c = 0; c < series.size(); ++c) series[c].push_back(row[c]);
-      if (writer) writer->append(std::span<const double>(row, series.size()));
+      if (writer) writer->append(row);
       sum_force = sum_torque = sum_v = sum_w = 0;
       if (out.progress) out.progress(t, total);
       if (const auto end = early_stop.window_end(t, series[0], series[1], series[2])) {
@@ -331,14 +345,15 @@ WheelTestResult run_wheel_test(const SoilBed& bed, const WheelSpec& wheel, const
   result.cpu_seconds = process_cpu_seconds() - cpu_start;
   result.sleep = world.sleep_tally();
   result.state_hash = world.state_hash();
+  result.energy = world.energy();
   result.completed = result.status.ok() && !result.interrupted;
   if (result.interrupted) return result;  // statistics of a part of the run would mislead
   if (result.completed && out.checkpoint) std::filesystem::remove(*out.checkpoint);
 
   // window statistics of every quantity
   const std::vector<double>& time = series[0];
-  for (size_t c = 1; c < series.size(); ++c)
-    result.stats[columns()[c].name] = window_stats(time, series[c], window.first, window.second);
+  for (size_t c = 1; c < measured_columns().size(); ++c)  // the ledger's terms are not measurements
+    result.stats[column_set[c].name] = window_stats(time, series[c], window.first, window.second);
 
   // did the controllers hold what was asked over the window?
   const Targets want = targets(p, r, total);
@@ -367,8 +382,8 @@ WheelTestResult run_wheel_test(const SoilBed& bed, const WheelSpec& wheel, const
 
   // digging: the series at the stated times too (nearest sample)
   for (const char* name : {"torque", "sinkage"}) {
-    const size_t c = std::find_if(columns().begin(), columns().end(),
-                                  [&](const SeriesColumn& col) { return col.name == name; }) - columns().begin();
+    const size_t c = std::find_if(column_set.begin(), column_set.end(),
+                                  [&](const SeriesColumn& col) { return col.name == name; }) - column_set.begin();
     for (double t : p.report_times) {
       double best = NAN, gap = INFINITY;
       if (t > result.simulated_time + p.sample_interval) {  // after an early stop: not reached

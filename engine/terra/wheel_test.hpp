@@ -83,6 +83,9 @@ struct WheelTestParams {
   dem::EffectOverrides effects;
   dem::Sleeping sleeping;       // sleeping soil (off by default; dem/scene_desc.hpp)
   dem::ContactKernel contact_kernel = dem::ContactKernel::kVector;  // not physics: same results
+  // The energy ledger (dem::Numerics::energy_ledger): the result's `energy`, and the series
+  // columns energy_<term> (one per EnergyReport::lines). Not physics: same results.
+  bool energy_ledger = false;
   WheelTestParams();
 };
 
@@ -124,6 +127,8 @@ struct WheelTestResult {
   double cpu_seconds = 0.0;       // this process's CPU time over the same stepping (all threads)
   dem::SleepTally sleep;          // sleeping soil: how much slept (checks 0 when off)
   std::uint64_t state_hash = 0;   // World::state_hash at the end: a rerun that should not change bits must match it
+  std::optional<dem::EnergyReport> energy;  // the energy ledger at the end (params.energy_ledger)
+  double worst_overlap_ratio = 0.0;  // the largest overlap / radius of any step (the guard's measure)
   double window_start = 0.0, window_end = 0.0;
   bool stopped_early = false;     // the targets were met before the planned end
   std::map<std::string, WindowStats> stats;  // drawbar_pull, torque, sinkage, slip, ...

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "cli_runner.hpp"
+#include "terra/time_series.hpp"
 
 using Catch::Matchers::Contains;
 
@@ -82,4 +83,34 @@ TEST_CASE("a tiny scene runs end to end, its bed built once and then cached", "[
   const Run second = run(args);
   CHECK_THAT(second.out, Contains("from the cache"));
   CHECK(second.code == first.code);
+}
+
+TEST_CASE("run-one --energy prints the energy ledger at the end and puts its terms in the series",
+          "[campaign][run-one][energy]") {
+  const std::string dir = std::string(WHEELSOIL_TEST_TMP) + "/run_one_energy";
+  std::filesystem::remove_all(dir);
+  const std::string scene = write_file("tiny_energy.yaml", kTinyScene);
+  const Run r = run({"run-one", scene, "-j", "1", "--out", dir + "/runs", "--bed-cache", dir + "/beds", "--energy"});
+  INFO(r.out << r.err);
+  CHECK((r.code == 0 || r.code == 4));
+  const std::size_t ledger = r.out.find("energy ledger at t = ");
+  REQUIRE(ledger != std::string::npos);
+  CHECK(ledger > r.out.find("tracking:"));  // at the end
+  const std::string tail = r.out.substr(ledger);
+  CHECK_THAT(tail, Contains("kinetic_translation") && Contains("work_bodies") && Contains("sliding") &&
+                       Contains("rolling") && Contains("residual"));
+  const terra::TimeSeries series = terra::read_time_series(dir + "/runs/tiny_energy/series.h5");
+  CHECK(series.column("energy_residual").size() == series.column("time").size());
+  CHECK(series.column("energy_work_bodies").back() != 0.0);
+  // the same scene asking for it in its outputs
+  std::string with_outputs = std::string(kTinyScene) + "outputs: {energy: true}\n";
+  const std::string asked = write_file("tiny_energy_outputs.yaml", with_outputs);
+  const Run s = run({"run-one", asked, "-j", "1", "--out", dir + "/runs", "--bed-cache", dir + "/beds"});
+  CHECK_THAT(s.out, Contains("energy ledger at t = "));
+  // the run id is the same with or without the ledger: it is not physics
+  const Run plain = run({"run-one", write_file("tiny_plain.yaml", kTinyScene), "-j", "1", "--out", dir + "/runs",
+                         "--bed-cache", dir + "/beds"});
+  const auto run_id = [](const std::string& out) { return out.substr(out.find("run "), 21); };
+  CHECK(run_id(s.out) == run_id(plain.out));
+  CHECK_THAT(plain.out, !Contains("energy ledger"));
 }

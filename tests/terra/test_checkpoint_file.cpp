@@ -86,3 +86,29 @@ TEST_CASE("a write cut short leaves the previous checkpoint whole", "[terra][che
   CHECK_FALSE(std::filesystem::exists(partial));
   CHECK(terra::read_checkpoint(path, "f").world.state.step == 10);
 }
+
+TEST_CASE("a checkpoint file carries the energy ledger's account: a resumed ledger goes on to the bit",
+          "[terra][checkpoint][energy]") {
+  const auto path = fixtures::temp_path("ledger_checkpoint.h5");
+  dem::SceneDesc desc = pour_with_clump();
+  desc.numerics.energy_ledger = true;
+  dem::World original(desc, 1);
+  REQUIRE(original.run(3000).ok());
+  terra::write_checkpoint(path, original.save_checkpoint(), "ledger");
+  dem::World resumed(desc, 1);
+  resumed.load_checkpoint(terra::read_checkpoint(path, "ledger").world);
+  REQUIRE(original.run(500).ok());
+  REQUIRE(resumed.run(500).ok());
+  CHECK(resumed.state_hash() == original.state_hash());
+  const auto a = original.energy()->lines(), b = resumed.energy()->lines();
+  REQUIRE(a.size() == b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    INFO(a[k].first);
+    CHECK(a[k].second == b[k].second);
+  }
+  // without the ledger the file has no account, and a World reading it keeps none
+  desc.numerics.energy_ledger = false;
+  dem::World quiet(desc, 1);
+  terra::write_checkpoint(path, quiet.save_checkpoint(), "quiet");
+  CHECK_FALSE(dem::io::Hdf5File::open_read(path).has("/energy"));
+}
