@@ -69,9 +69,15 @@ wheel:
       wheel: &heavy {type: mer, mass: 50 kg}
       bed: *flat
       drive: {spin: 3 rad/s, rest: 0.05 s, ramp: 0.05 s, hold: 0.15 s, window: 0.1 s}
-  - name: 50 kg MER wheel digging into a 2 cm bed, grains pinched against the frozen band
+  - name: the paper's 11 kg digging wheel on a 2 cm bed, grains pinched against the frozen band
+    scene:
+      experiment: digging
+      wheel: {type: mer, mass: 11 kg}
+      bed: &thin {width: 0.2 m, length: 0.4 m, depth: 0.02 m}
+      drive: {spin: 1 rad/s, rest: 0.05 s, ramp: 0.1 s, hold: 0.2 s, window: 0.1 s}
+  - name: 50 kg MER wheel digging into the 2 cm bed (beyond the small suite)
     scene:
       experiment: digging
       wheel: *heavy
-      bed: {width: 0.2 m, length: 0.4 m, depth: 0.02 m}
+      bed: *thin
       drive: {spin: 3 rad/s, rest: 0.05 s, ramp: 0.05 s, hold: 0.15 s, window: 0.1 s}

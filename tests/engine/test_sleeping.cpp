@@ -223,3 +223,42 @@ TEST_CASE("a settled start puts the slow grains to sleep at the first check", "[
   REQUIRE(fresh.run(1200).ok());  // 12 ms: past still_time, the same four sleep
   CHECK(fresh.asleep_count() == 4);
 }
+
+TEST_CASE("with the energy ledger, a bed that falls asleep and wakes still balances", "[engine][sleeping][energy]") {
+  // at a quarter of the bed's step: at kDt the restitution dashpots of grains the bar
+  // pinches overshoot (they put energy in; results/stability.md), which is not what this
+  // test is about
+  dem::SceneDesc d = bed_scene(true);
+  d.numerics.dt = kDt / 4;
+  d.numerics.energy_ledger = true;
+  dem::World world(d, 1);
+  REQUIRE(world.run(4 * kSettle).ok());
+  REQUIRE(world.asleep_count() >= 50);
+  // the bar brought to 10 cm/s over 5 ms by an input (a velocity set by hand would be energy
+  // from nowhere, and a jump in one step an impulse Verlet's trapezoid does not resolve): it
+  // wakes the grains near it and presses 1.4 mm into the top layer
+  const double start = 4 * kSettle * (kDt / 4);
+  const auto lower = [start](const dem::Scene&, dem::State& st) {
+    const double wanted = -0.1 * std::min(1.0, (st.time - start) / 5e-3);
+    st.bodies[0].external_force = Vec3(0, 0, 4.0 / kDt * (wanted - st.bodies[0].velocity.z()));
+  };
+  world.set_controller(lower);
+  REQUIRE(world.run(4 * 1500).ok());
+  REQUIRE(world.sleep_tally().woke > 0);
+  const dem::EnergyReport e = *world.energy();
+  INFO("removed " << e.account.removed << " J, unlisted " << e.account.unlisted << " J, body work "
+                  << e.account.body_work << " J, residual " << e.residual() << " J of " << e.scale() << " J");
+  // what sleeping takes (the sleepers' kinetic energy, their held pairs' stored energy)
+  // is its own term: the rest still balances
+  CHECK(e.account.body_work > 0.0);
+  CHECK(e.account.removed > 0.0);
+  CHECK(e.account.unlisted != 0.0);
+  CHECK(std::abs(e.residual()) < 1e-3 * e.scale());
+  // the trajectory is the one without the ledger
+  d.numerics.energy_ledger = false;
+  dem::World quiet(d, 1);
+  REQUIRE(quiet.run(4 * kSettle).ok());
+  quiet.set_controller(lower);
+  REQUIRE(quiet.run(4 * 1500).ok());
+  CHECK(quiet.state_hash() == world.state_hash());
+}
