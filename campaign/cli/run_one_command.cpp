@@ -95,6 +95,7 @@ int run_one(const RunOneOptions& o, const CliStreams& io) {
              "guards {:.0f} % of {:.1f} s\n",
              share(st.forces), share(st.neighbors), share(st.integrate), share(st.members), share(st.bodies),
              share(st.guards), st.total());
+  if (r.energy) fmt::print(io.out, "energy ledger: {:.0f} % of the stepping time\n", share(st.energy));
   if (r.sleep.checks > 0)
     fmt::print(io.out, "sleeping: mean awake fraction {:.4f} over {} checks; {} fell asleep, {} woke\n",
                r.sleep.mean_awake_fraction(), r.sleep.checks, r.sleep.fell_asleep, r.sleep.woke);
