@@ -3,7 +3,7 @@
 # the paper's grain size and step by stability_suite, one section at a time:
 #
 #   build/release/tests/stability/stability_suite studies/stability.yaml --section impacts
-#   (sections: impacts, beds, wheel, resume; results in results/stability.md)
+#   (sections: impacts, beds, wheel, resume, dashpots; results in results/stability.md)
 #
 # Every case runs with the energy ledger on and is judged by the same checks
 # (tests/stability/hard_cases.hpp): no guard failed (NaN, overlap, escape), the worst
@@ -30,6 +30,11 @@ beds:
   resting_bed: {layers: 60, fraction: 0.95, settle_time: 8, steps: 100000}
   # ten times the paper's cohesion: clumps and bridges
   cohesive_pour: {layers: 60, kc_factor: 10, steps: 40000}
+
+# Not a case of the small suite, a finding (results/stability.md): a 1 kg bar pushed at 30 N
+# into two layers of 3 mm grains with restitution damping 0.3, at three steps (0.2, 0.1 and
+# 0.05 of the grains' Rayleigh time): at the largest the dashpots put energy in.
+dashpots: {force: 30, restitution: 0.3, dt: [2.0e-5, 1.0e-5, 5.0e-6]}
 
 # The wheel cases: scenes as campaign reads them (campaign/scene/scene_file.hpp) on beds of
 # the paper's 4-8 mm grains, its MER wheel at full resolution and its step; drop_gap

@@ -325,6 +325,54 @@ Outcome cohesive_pour(const CohesivePour& c) {
   return out;
 }
 
+Outcome pushed_bar(const PushedBar& push) {
+  Outcome out;
+  out.name = "1 kg bar pushed at " + fmt(push.force) + " N into 3 mm grains, restitution " + fmt(push.restitution) +
+             ", dt " + fmt(push.dt) + " s";
+  dem::ContactLaw law = paper_soil_law();
+  law.damping = dem::DampingModel::kRestitution;
+  law.restitution = push.restitution;
+  dem::SceneDesc d = paper_scene(law, push.dt);
+  d.gravity = Vec3(0, 0, -9.81);
+  const double r_floor = 0.003, r = 0.00295, lift = std::sqrt(18.0) * 1e-3;  // a grain's rise into a square hollow
+  for (int i = 0; i < 12; ++i)
+    for (int j = 0; j < 4; ++j)
+      d.spheres.push_back({Vec3(0.003 + 0.006 * i, 0.003 + 0.006 * j, 0.003), Vec3::Zero(), Vec3::Zero(), r_floor, 0, true});
+  for (int layer = 1; layer <= 2; ++layer)
+    for (int i = 0; i < 12 - layer; ++i)
+      for (int j = 0; j < 4 - layer; ++j)
+        d.spheres.push_back({Vec3(0.003 * (1 + layer) + 0.006 * i, 0.003 * (1 + layer) + 0.006 * j, 0.003 + layer * lift),
+                             Vec3::Zero(), Vec3::Zero(), r, 0, false});
+  dem::BodyDesc bar;
+  bar.name = "bar";
+  for (int k = 0; k < 3; ++k) {
+    bar.member_positions.push_back(Vec3(0.014 + 0.004 * k, 0.012, 0.020));
+    bar.member_radii.push_back(0.004);
+  }
+  bar.center_of_mass = Vec3(0.018, 0.012, 0.020);
+  bar.mass = 1.0;
+  bar.inertia = Vec3(1e-4, 1e-4, 1e-4).asDiagonal();
+  bar.gravity = false;
+  bar.locks.translation = {true, true, false};
+  bar.locks.rotation = {true, true, true};
+  d.bodies.push_back(bar);
+  dem::World world(d, 1);
+  Watch watch{out};
+  const auto settle = static_cast<std::int64_t>(0.3 / push.dt), pushed = static_cast<std::int64_t>(0.016 / push.dt);
+  bool ok = true;
+  for (std::int64_t s = 0; s < settle && ok; ++s) ok = watch.step(world);
+  const double force = push.force;
+  world.set_controller([force](const dem::Scene&, dem::State& st) { st.bodies[0].external_force = Vec3(0, 0, -force); });
+  for (std::int64_t s = 0; s < pushed && ok; ++s) ok = watch.step(world);
+  const dem::EnergyReport e = *world.energy();
+  out.figures = {{"damping_normal_J", e.account.normal_damping}, {"damping_tangential_J", e.account.tangential_damping},
+                 {"work_bodies_J", e.account.body_work}};
+  const ContactScale contacts{law.kn, law.kt, 0.5 * r, 0.5 * sphere_mass(d.materials[0].density, r), r};
+  finish(out, world, contacts, watch.most_springs, /*conservative=*/false);
+  if (e.account.tangential_damping < 0.0 || e.account.normal_damping < 0.0) out.violations.push_back("a dashpot put energy in");
+  return out;
+}
+
 namespace {
 
 // A case of two wheel runs that must agree: both ran, and the guards' figures of the first.

@@ -119,6 +119,15 @@ Outcome checkpoint_mid_impact(const terra::SoilBed& bed, const terra::WheelSpec&
 Outcome output_invariance(const terra::SoilBed& bed, const terra::WheelSpec& wheel, terra::WheelTestParams params,
                           int threads, const std::filesystem::path& dir);
 
+// 7. A 1 kg bar pushed with `force` newtons into two layers of 3 mm grains on a frozen floor
+// (restitution `restitution`, the step `dt`): the grains it pinches against the floor and
+// each other. Not in the small suite: at 0.2 of the Rayleigh step the explicit restitution
+// dashpots overshoot and put energy in (results/stability.md).
+struct PushedBar {
+  double force = 30.0, restitution = 0.3, dt = 2e-5;
+};
+Outcome pushed_bar(const PushedBar& push);
+
 // The paper's Table 2 soil law with near-zero damping (cn = ct = 0.3).
 dem::ContactLaw paper_soil_law();
 

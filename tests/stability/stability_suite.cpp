@@ -2,7 +2,7 @@
 // one section at a time (each well under 20 minutes on two cores), a Markdown table of
 // their outcomes on stdout (results/stability.md):
 //
-//   stability_suite studies/stability.yaml --section impacts|beds|wheel|resume [--bed-cache DIR]
+//   stability_suite studies/stability.yaml --section impacts|beds|wheel|resume|dashpots [--bed-cache DIR]
 //
 // Exit code 0 when every case of the section passed its checks, 1 when one did not, 2 on
 // a bad suite file (naming the file, line and key).
@@ -82,6 +82,18 @@ void beds(const YamlNode& n, Section& out) {
   out.add([&] { return stability::cohesive_pour(c); });
 }
 
+void dashpots(const YamlNode& n, Section& out) {
+  n.check_keys({"force", "restitution", "dt"});
+  stability::PushedBar base;
+  base.force = n.optional<double>("force", base.force);
+  base.restitution = n.optional<double>("restitution", base.restitution);
+  for (const double dt : n.required<std::vector<double>>("dt")) {
+    stability::PushedBar push = base;
+    push.dt = dt;
+    out.add([&] { return stability::pushed_bar(push); });
+  }
+}
+
 // A wheel case: a scene (campaign/scene/scene_file.hpp) and the suite's own drop_gap.
 struct WheelScene {
   std::string name;
@@ -102,9 +114,9 @@ int main(int argc, char** argv) {
   CLI::App app("The hard-case stability suite at the sizes of a suite file (studies/stability.yaml)");
   std::string file, section, cache = ".campaign/beds", scratch = "stability_scratch";
   app.add_option("suite", file, "suite file (YAML)")->required()->check(CLI::ExistingFile);
-  app.add_option("--section", section, "impacts, beds, wheel or resume")
+  app.add_option("--section", section, "impacts, beds, wheel, resume or dashpots")
       ->required()
-      ->check(CLI::IsMember({"impacts", "beds", "wheel", "resume"}));
+      ->check(CLI::IsMember({"impacts", "beds", "wheel", "resume", "dashpots"}));
   app.add_option("--bed-cache", cache, "folder of cached soil beds (campaign's, one HDF5 file per bed key)");
   app.add_option("--scratch", scratch, "folder for the runs' series, snapshots and checkpoints");
   CLI11_PARSE(app, argc, argv);
@@ -112,12 +124,13 @@ int main(int argc, char** argv) {
   try {
     const campaign::YamlDoc doc = campaign::load_yaml_file(file);
     const YamlNode& root = doc.root();
-    root.check_keys({"threads", "impacts", "beds", "wheel"});
+    root.check_keys({"threads", "impacts", "beds", "dashpots", "wheel"});
     const int threads = root.optional<int>("threads", 2);
     std::filesystem::create_directories(scratch);
     std::cout << stability::markdown_header();
     if (section == "impacts") impacts(root.at("impacts"), out);
     if (section == "beds") beds(root.at("beds"), out);
+    if (section == "dashpots") dashpots(root.at("dashpots"), out);
     if (section == "wheel" || section == "resume") {
       const std::vector<YamlNode> cases = root.at("wheel").items();
       if (cases.empty()) root.at("wheel").fail("no wheel cases");

@@ -5,6 +5,8 @@
 // to Verlet's bound, and no energy is gained (hard_cases.hpp).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include "hard_cases.hpp"
 
 TEST_CASE("grazing impacts on a plane, a frozen grain and a clump member gain no energy", "[stability][impact]") {
@@ -18,7 +20,11 @@ TEST_CASE("grazing impacts on a plane, a frozen grain and a clump member gain no
                 {.target = target, .angle = angle, .mu = mu, .cohesion = cohesion, .dt = dt});
             INFO(stability::markdown_row(o));
             CHECK(o.passed());
-            CHECK(o.steps > 10);
+            // it did slide along its partner (every mu here is above zero)
+            const auto sliding = std::find_if(o.figures.begin(), o.figures.end(),
+                                              [](const auto& f) { return f.first == "sliding_J"; });
+            REQUIRE(sliding != o.figures.end());
+            CHECK(sliding->second > 0.0);
           }
         }
       }
