@@ -22,7 +22,8 @@
 //                                # counts as still from t = 0; wake_region: box | load_bulb (the
 //                                # pressure bulb under the contact patch too, to the isobar of
 //                                # bulb_stress_fraction of the patch's pressure, in (0, 1); 0: 0.1)
-//   outputs: {series: true, snapshot_interval: 0}
+//   outputs: {series: true, snapshot_interval: 0, energy: false}  # energy: the energy ledger,
+//                                # its terms as series columns (WheelTestParams::energy_ledger)
 //
 // The sleep fields are physics fields only when sleeping is enabled: a scene without
 // it keeps the run id it had before the section existed.

@@ -76,6 +76,14 @@ const std::vector<SeriesColumn>& wheel_test_columns() {
   return c;
 }
 
+// With the energy ledger, its terms as columns after the measured ones (EnergyReport::lines).
+std::vector<SeriesColumn> energy_columns() {
+  std::vector<SeriesColumn> c;
+  for (const auto& [name, value] : dem::EnergyReport{}.lines())
+    c.push_back({"energy_" + name, "J", "energy ledger (dem/energy_ledger.hpp): " + name});
+  return c;
+}
+
 namespace {
 
 dem::SceneDesc wheel_scene(const SoilBed& bed, const WheelSpec& wheel, const WheelTestParams& p) {
@@ -121,6 +129,7 @@ dem::SceneDesc wheel_scene(const SoilBed& bed, const WheelSpec& wheel, const Whe
   d.effects = p.effects;
   d.numerics.sleeping = p.sleeping;
   d.numerics.contact_kernel = p.contact_kernel;
+  d.numerics.energy_ledger = p.energy_ledger;
   return d;
 }
 

@@ -35,6 +35,9 @@ inline constexpr std::size_t kColumnCount = static_cast<std::size_t>(Column::kCo
 const std::vector<SeriesColumn>& wheel_test_columns();
 inline const std::string& column_name(Column c) { return wheel_test_columns()[static_cast<std::size_t>(c)].name; }
 inline constexpr Column column_at(std::size_t index) { return static_cast<Column>(index); }
+// The energy ledger's terms (WheelTestParams::energy_ledger): columns energy_<term> after
+// the measured ones in the series file and checkpoints; not measurements, no statistics.
+std::vector<SeriesColumn> energy_columns();
 
 // One sample: a value per column.
 class SampleRow {
@@ -47,9 +50,10 @@ class SampleRow {
   std::array<double, kColumnCount> values_{};
 };
 
-// Every sample so far, column by column.
+// Every sample so far, column by column; with the energy ledger, its terms too.
 class WheelSeries {
  public:
+  std::vector<std::vector<double>> energy;  // one per energy_columns(), or none
   std::vector<double>& operator[](Column c) { return columns_[static_cast<std::size_t>(c)]; }
   const std::vector<double>& operator[](Column c) const { return columns_[static_cast<std::size_t>(c)]; }
   std::size_t samples() const { return columns_[0].size(); }

@@ -54,11 +54,36 @@ SampleRow take_sample(const dem::World& world, const TerrainProfile& profile, do
   return row;
 }
 
+// With the energy ledger, its terms at the end of the sample, appended to the series.
+void take_energy_sample(const dem::World& world, WheelSeries& series) {
+  if (const std::optional<dem::EnergyReport> e = world.energy()) {
+    std::size_t c = 0;
+    for (const auto& [name, value] : e->lines()) series.energy[c++].push_back(value);
+  }
+}
+
+// Sample k as the series file holds it: the measured columns, then the ledger's.
+std::vector<double> file_row(const WheelSeries& series, std::size_t k) {
+  const SampleRow measured = series.row(k);
+  std::vector<double> row(measured.values().begin(), measured.values().end());
+  for (const std::vector<double>& term : series.energy) row.push_back(term[k]);
+  return row;
+}
+
+std::vector<SeriesColumn> file_columns(const WheelSeries& series) {
+  std::vector<SeriesColumn> c = wheel_test_columns();
+  if (!series.energy.empty())
+    for (SeriesColumn& e : energy_columns()) c.push_back(std::move(e));
+  return c;
+}
+
 CheckpointExtras checkpoint_extras(const WheelSeries& series, const LoopCarry& carry, const ControlOutput& control,
                                    const std::vector<double>& snapshot_times, double wall,
                                    const std::vector<double>& shape) {
   CheckpointExtras x;
   for (std::size_t c = 0; c < kColumnCount; ++c) x["series_" + column_name(column_at(c))] = series[column_at(c)];
+  const std::vector<SeriesColumn> energy = energy_columns();
+  for (std::size_t c = 0; c < series.energy.size(); ++c) x["series_" + energy[c].name] = series.energy[c];
   x["accumulators"] = {carry.sums.force, carry.sums.torque, carry.sums.v, carry.sums.w};
   x["control"] = {control.force, control.torque};
   x["snapshot_times"] = snapshot_times;
@@ -87,6 +112,9 @@ std::int64_t resume(const std::filesystem::path& path, const std::string& finger
   const std::int64_t step = rig.world.state().step;
   for (std::size_t c = 0; c < kColumnCount; ++c)
     series[column_at(c)] = std::move(fetch("series_" + column_name(column_at(c)), static_cast<size_t>(step / per_sample)));
+  const std::vector<SeriesColumn> energy = energy_columns();
+  for (std::size_t c = 0; c < series.energy.size(); ++c)
+    series.energy[c] = std::move(fetch("series_" + energy[c].name, static_cast<size_t>(step / per_sample)));
   const std::vector<double>& sums = fetch("accumulators", 4);
   carry.sums = {sums[0], sums[1], sums[2], sums[3]};
   const std::vector<double>& last_control = fetch("control", 2);
@@ -106,6 +134,7 @@ void record_run(const dem::World& world, const WheelTestOutputs& out, double wal
   result.cpu_seconds = process_cpu_seconds() - cpu_start;
   result.sleep = world.sleep_tally();
   result.state_hash = world.state_hash();
+  result.energy = world.energy();
   result.completed = result.status.ok() && !result.interrupted;
   if (result.completed && out.checkpoint) std::filesystem::remove(*out.checkpoint);
 }
@@ -123,16 +152,18 @@ void step_wheel_test(WheelRig& rig, const SoilBed& bed, const WheelTestParams& p
   const EarlyStop early_stop(p, bed.params.profile, window, static_cast<double>(per_sample) * dt);
   const auto per_snapshot = std::max<std::int64_t>(1, std::llround(out.snapshot_interval / dt));
   LoopCarry carry;
+  if (p.energy_ledger) series.energy.resize(energy_columns().size());
   const std::vector<double> shape = {static_cast<double>(steps), static_cast<double>(per_sample),
-                                     static_cast<double>(per_snapshot), static_cast<double>(kColumnCount)};
+                                     static_cast<double>(per_snapshot),
+                                     static_cast<double>(kColumnCount + series.energy.size())};
   if (out.checkpoint && std::filesystem::exists(*out.checkpoint))
     result.resumed_from_step =
         resume(*out.checkpoint, out.checkpoint_fingerprint, shape, per_sample, rig, series, carry);
 
   std::optional<TimeSeriesWriter> writer;
   if (out.series) {
-    writer.emplace(*out.series, wheel_test_columns(), TimeSeriesOptions{.identity = out.series_identity});
-    for (size_t k = 0; k < series.samples(); ++k) writer->append(series.row(k).values());  // the samples before a resume
+    writer.emplace(*out.series, file_columns(series), TimeSeriesOptions{.identity = out.series_identity});
+    for (size_t k = 0; k < series.samples(); ++k) writer->append(file_row(series, k));  // the samples before a resume
   }
   std::optional<SnapshotSeries> snapshots;
   if (out.snapshot_dir) {
@@ -155,6 +186,7 @@ void step_wheel_test(WheelRig& rig, const SoilBed& bed, const WheelTestParams& p
   SampleSums& sums = carry.sums;
   for (std::int64_t s = world.state().step + 1; s <= steps; ++s) {
     result.status = world.step();
+    result.worst_overlap_ratio = std::max(result.worst_overlap_ratio, world.last_contacts().worst_overlap_ratio);
     if (!result.status.ok()) break;
     const dem::BodyState& b = world.state().bodies[0];
     sums.force += rig.control.force;
@@ -166,7 +198,8 @@ void step_wheel_test(WheelRig& rig, const SoilBed& bed, const WheelTestParams& p
       const double wall = carry.wall_before + omp_get_wtime() - wall_start;
       const SampleRow row = take_sample(world, bed.params.profile, rig.radius, sums, static_cast<double>(per_sample), wall);
       series.append(row);
-      if (writer) writer->append(row.values());
+      take_energy_sample(world, series);
+      if (writer) writer->append(file_row(series, series.samples() - 1));
       sums = {};
       if (out.progress) out.progress(row[Column::kTime], total);
       if (const auto end = early_stop.window_end(row[Column::kTime], series[Column::kTime],
