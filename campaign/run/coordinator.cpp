@@ -13,6 +13,7 @@
 #include <span>
 #include <thread>
 
+#include "common/error.hpp"
 #include "run/coordinator_lock.hpp"
 #include "run/cost_model.hpp"
 #include "run/ingest.hpp"
@@ -324,7 +325,16 @@ std::filesystem::path run_dir(const CampaignOptions& o, const std::string& run_i
 // A database refused before anything is made: no lock file, no folder, no bed.
 void check_database(const CampaignOptions& options) {
   const std::span<const Migration> migrations = schema_migrations();
-  check_database_for_writing(options.db, migrations.empty() ? 0 : migrations.back().version);
+  try {
+    check_database_for_writing(options.db, migrations.empty() ? 0 : migrations.back().version);
+  } catch (const wheelsoil::Error&) {
+    // a coordinator that started a moment earlier may be creating this database: it is
+    // empty or half made until its schema is committed; name that coordinator instead
+    // (calling the file damaged would invite removing it under the other's feet)
+    if (std::string holder; CoordinatorLock::database_held(options.db, holder))
+      throw std::runtime_error(holder + CoordinatorLock::kAdvice);
+    throw;
+  }
 }
 
 int run_campaign(const Study& study, const CampaignOptions& options, std::ostream& out, std::ostream& err) {

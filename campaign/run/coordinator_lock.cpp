@@ -53,6 +53,11 @@ int open_lock(const std::filesystem::path& path) {
   return fd;
 }
 
+std::string database_holder(int fd, const std::filesystem::path& db, const std::filesystem::path& db_lock) {
+  return fmt::format("{} is using the database {} (lock {})", describe_holder(read_all(fd)), db.string(),
+                     db_lock.string());
+}
+
 }  // namespace
 
 bool CoordinatorLock::try_acquire(const std::filesystem::path& db, const std::filesystem::path& work_dir,
@@ -61,8 +66,7 @@ bool CoordinatorLock::try_acquire(const std::filesystem::path& db, const std::fi
   work_lock_ = work_dir / "coordinator.lock";
   db_fd_ = open_lock(db_lock);
   if (::flock(db_fd_, LOCK_EX | LOCK_NB) != 0) {
-    holder = fmt::format("{} is using the database {} (lock {})", describe_holder(read_all(db_fd_)), db.string(),
-                         db_lock.string());
+    holder = database_holder(db_fd_, db, db_lock);
     return false;
   }
   work_fd_ = open_lock(work_lock_);
@@ -90,8 +94,17 @@ bool CoordinatorLock::try_acquire(const std::filesystem::path& db, const std::fi
 
 CoordinatorLock::CoordinatorLock(const std::filesystem::path& db, const std::filesystem::path& work_dir) {
   std::string holder;
-  if (!try_acquire(db, work_dir, holder))
-    throw std::runtime_error(holder + "; wait for it to end (or stop it), or give this one its own --db and --work-dir");
+  if (!try_acquire(db, work_dir, holder)) throw std::runtime_error(holder + kAdvice);
+}
+
+bool CoordinatorLock::database_held(const std::filesystem::path& db, std::string& holder) {
+  const std::filesystem::path db_lock = db.string() + ".lock";
+  const int fd = ::open(db_lock.c_str(), O_RDONLY | O_CLOEXEC);  // never made here: no lock file, no holder
+  if (fd < 0) return false;
+  const bool held = ::flock(fd, LOCK_SH | LOCK_NB) != 0;
+  if (held) holder = database_holder(fd, db, db_lock);
+  ::close(fd);
+  return held;
 }
 
 bool CoordinatorLock::available(const std::filesystem::path& db, const std::filesystem::path& work_dir,

@@ -16,6 +16,11 @@ class CoordinatorLock {
   CoordinatorLock(const std::filesystem::path& db, const std::filesystem::path& work_dir);
   // Tries both; false (and who holds them, in `holder`) instead of throwing.
   static bool available(const std::filesystem::path& db, const std::filesystem::path& work_dir, std::string& holder);
+  // Whether another coordinator holds the database's lock (and who, in `holder`), making no
+  // file: a database it is creating is an empty or half-made file for a moment.
+  static bool database_held(const std::filesystem::path& db, std::string& holder);
+  static constexpr const char* kAdvice =
+      "; wait for it to end (or stop it), or give this one its own --db and --work-dir";
   ~CoordinatorLock();
   CoordinatorLock(const CoordinatorLock&) = delete;
   CoordinatorLock& operator=(const CoordinatorLock&) = delete;

@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "campaign_process.hpp"
+#include "run/coordinator_lock.hpp"
 
 namespace fs = std::filesystem;
 
@@ -170,6 +171,29 @@ TEST_CASE("two campaign runs on one database at once: the second refuses and no 
     INFO("run " << id);
     CHECK(n == 1);
   }
+}
+
+TEST_CASE("a database another campaign run is still creating is named as in use, not called damaged",
+          "[campaign][run]") {
+  // two coordinators started at once on a new database (scripts/chaos.py race): the first holds
+  // the lock and its database is an empty file until the schema is committed; the second said
+  // "an empty file, not a database (truncated? remove it ...)" and exited 2
+  const std::string study = tmp("tiny_run_creating.yaml");
+  std::ofstream(study) << kTinyStudy;
+  const std::string d = fresh_dir("campaign_creating");
+  std::ofstream(d + "/campaign.db").close();
+  {
+    const campaign::CoordinatorLock first(d + "/campaign.db", d + "/work");
+    CHECK(wait_exit(start(run_args(study, d), d + "/second.txt")) == 1);
+    const std::string said = read(d + "/second.txt");
+    CHECK_THAT(said, Catch::Matchers::Contains("another `campaign run` (host") &&
+                         Catch::Matchers::Contains("is using the database"));
+    CHECK_THAT(said, !Catch::Matchers::Contains("empty file"));
+  }
+  // nobody holds it: the empty file is refused as what it is, and nothing is made
+  CHECK(wait_exit(start(run_args(study, d), d + "/alone.txt")) == 2);
+  CHECK_THAT(read(d + "/alone.txt"), Catch::Matchers::Contains("an empty file"));
+  CHECK(fs::file_size(d + "/campaign.db") == 0);
 }
 
 TEST_CASE("campaign run --report keeps a live report, rewritten whole while it runs and at the end",
