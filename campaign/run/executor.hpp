@@ -29,6 +29,7 @@ struct AttemptEnd {
   std::string how;    // "exited with code 3", "was killed by signal 9", "ended TIMEOUT (job 4711_3)"
   std::string state;  // the scheduler's final state, when it has one
   std::string log;    // where the worker's output went
+  std::string said;   // its last error report, when the executor kept its output (the log may be on a full disk)
   double wall_seconds = 0.0;
   bool bed_failed = false;  // kNeverStarted because the bed could not be built
 };

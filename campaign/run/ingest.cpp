@@ -76,7 +76,9 @@ Ingested Ingestor::record(const StudyRun& r, const AttemptEnd& e) {
   if (e.cause == Cause::kTimedOut) return fail(RunStatus::kFailed, e.how);
   if (e.cause == Cause::kScheduler)
     return fail(RunStatus::kFailed, fmt::format("the scheduler ended the task: {} (log: {})", e.how, log));
-  return fail(RunStatus::kFailed, fmt::format("the worker {} without an outcome (log: {})", e.how, log));
+  const std::string said = e.said.empty() ? worker_error_in_log(log) : e.said;
+  return fail(RunStatus::kFailed, fmt::format("the worker {} without an outcome{} (log: {})", e.how,
+                                              said.empty() ? "" : ": " + said, log));
 }
 
 std::optional<RunOutcome> Ingestor::attempt_outcome(const std::filesystem::path& file, const std::string& run_id,

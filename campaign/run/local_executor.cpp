@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "run/cost_model.hpp"
+#include "run/outcome.hpp"
 
 namespace campaign {
 
@@ -38,6 +39,13 @@ struct Child {
   double term_sent = 0.0;  // when SIGTERM went out (timeout): SIGKILL after a grace period
   std::ofstream log;
   std::string log_path, partial;
+  std::string tail;  // its last output, kept here too: its log may be on a disk that is full
+
+  void said(const char* buf, ssize_t n) {
+    log.write(buf, n);
+    tail.append(buf, static_cast<size_t>(n));
+    if (tail.size() > 4096) tail.erase(0, tail.size() - 4096);
+  }
 };
 
 class LocalExecutor final : public Executor {
@@ -198,7 +206,7 @@ class LocalExecutor final : public Executor {
       const ssize_t n = read(children_[k].fd, buf, sizeof buf);
       if (n <= 0) continue;
       Child& c = children_[k];
-      c.log.write(buf, n);
+      c.said(buf, n);
       c.log.flush();
       c.partial.append(buf, static_cast<size_t>(n));
       for (size_t nl; (nl = c.partial.find('\n')) != std::string::npos;) {
@@ -216,6 +224,7 @@ class LocalExecutor final : public Executor {
       // timeout: SIGTERM (the run checkpoints), SIGKILL if it has not gone 30 s later
       if (o_.timeout > 0 && !c.timed_out && now() - c.started > o_.timeout) {
         kill(c.pid, SIGTERM);
+        kill(c.pid, SIGCONT);  // a stopped worker (SIGSTOP, Ctrl-Z) acts on SIGTERM only once continued
         c.timed_out = true;
         c.term_sent = now();
       }
@@ -226,7 +235,7 @@ class LocalExecutor final : public Executor {
         continue;
       }
       char buf[4096];
-      for (ssize_t n; (n = read(c.fd, buf, sizeof buf)) > 0;) c.log.write(buf, n);
+      for (ssize_t n; (n = read(c.fd, buf, sizeof buf)) > 0;) c.said(buf, n);
       close(c.fd);
       c.fd = -1;
       if (c.is_bed) bed_ended(c, wstatus);
@@ -254,7 +263,9 @@ class LocalExecutor final : public Executor {
     }
     if (stopping_) return;  // stopped on purpose: the next campaign builds it
     // every run that needs this bed fails with the reason; the others go on
-    const std::string reason = fmt::format("the bed build {} (log: {})", how(wstatus), c.log_path);
+    const std::string said = worker_error(c.tail);
+    const std::string reason =
+        fmt::format("the bed build {}{} (log: {})", how(wstatus), said.empty() ? "" : ": " + said, c.log_path);
     failed_beds_[r.bed_key] = reason;
     e.kind = ExecutorEvent::Kind::kBedFailed;
     e.text = reason;
@@ -276,6 +287,7 @@ class LocalExecutor final : public Executor {
     e.end.wall_seconds = now() - c.started;
     e.end.log = c.log_path;
     e.end.how = how(wstatus);
+    e.end.said = worker_error(c.tail);
     const bool outside = WIFSIGNALED(wstatus) &&
                          (WTERMSIG(wstatus) == SIGKILL || WTERMSIG(wstatus) == SIGTERM || WTERMSIG(wstatus) == SIGINT);
     if (c.timed_out) {

@@ -191,4 +191,23 @@ RunOutcome parse_outcome(const std::string& body, const std::filesystem::path& p
 
 }  // namespace
 
+std::string worker_error(std::string_view output) {
+  constexpr std::string_view kPrefix = "campaign worker: ";
+  const size_t at = output.rfind(kPrefix);
+  if (at == std::string_view::npos || (at > 0 && output[at - 1] != '\n')) return "";
+  // to the end (a worker says nothing after it), HDF5's line breaks made spaces, at most 600 characters
+  std::string said(output.substr(at + kPrefix.size(), 600));
+  for (char& c : said)
+    if (c == '\n' || c == '\r') c = ' ';
+  while (!said.empty() && said.back() == ' ') said.pop_back();
+  return said;
+}
+
+std::string worker_error_in_log(const std::filesystem::path& log) {
+  std::ifstream in(log, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return worker_error(text.str());
+}
+
 }  // namespace campaign

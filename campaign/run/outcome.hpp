@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "run/run_status.hpp"
@@ -55,5 +56,10 @@ void write_outcome(const std::filesystem::path& path, const RunOutcome& o);
 // refused so is first moved aside (wheelsoil::set_aside; the message names both), so
 // it is never read again and the next attempt runs the run afresh.
 RunOutcome read_outcome(const std::filesystem::path& path, const std::string& expected_run_id = "");
+
+// What a worker that could not write its outcome (a full disk) or a bed said last: the last
+// "campaign worker: ..." report in its output, on one line, without the prefix; empty if none.
+std::string worker_error(std::string_view output);
+std::string worker_error_in_log(const std::filesystem::path& log);
 
 }  // namespace campaign
