@@ -207,8 +207,8 @@ def never_rerun_after_done(f, work, outputs):
 
 # --- the checks ----------------------------------------------------------------------------------
 
-def plan_kills(rng, kills, ref_seconds):
-    """The kills: (kind, delay or write index). Two of them inside the first half are injected."""
+def plan_kills(rng, kills):
+    """The kills: (kind, write index or a fraction of the next delay). Two inside the first half are injected."""
     injected = rng.sample(range(max(2, kills // 2)), 2)
     plan = []
     for i in range(kills):
@@ -218,9 +218,16 @@ def plan_kills(rng, kills, ref_seconds):
             plan.append(("checkpoint", rng.randint(1, 40)))  # the n-th write into a checkpoint being written
         else:
             kind = rng.choice(["coordinator", "coordinator", "coordinator+workers", "worker"])
-            # short enough that the campaign is still going at the last kill
-            plan.append((kind, round(rng.uniform(0.05, ref_seconds / kills), 2)))
+            plan.append((kind, round(rng.uniform(0.02, 1.0), 3)))
     return plan
+
+
+def done_runs(db):
+    """Runs done so far (0 before the schema is there)."""
+    try:
+        return query(db, "SELECT COUNT(*) FROM runs WHERE status = 'done'")[0][0]
+    except sqlite3.Error:
+        return 0
 
 
 def wait_for(predicate, seconds):
@@ -236,7 +243,7 @@ def check_kills(c, a):
     f = Failures("kills")
     ref, ref_seconds = reference(c, a.dir)
     rng = random.Random(a.seed)
-    plan = plan_kills(rng, a.kills, ref_seconds)
+    plan = plan_kills(rng, a.kills)
     d = fresh(os.path.join(a.dir, "kills"))
     db, work = os.path.join(d, "campaign.db"), os.path.join(d, "work")
     print(f"kills: {a.kills} (seed {a.seed}): {plan}", flush=True)
@@ -251,6 +258,7 @@ def check_kills(c, a):
         proc = c.start(db, work, log, env=env)
         return time.monotonic()
 
+    total = len(stored(os.path.join(ref, "campaign.db"), study_name(c), c.preset)["status"])
     started = None
     for i, (kind, value) in enumerate(plan, 1):
         mark = os.path.join(d, f"mark-{i:02d}")
@@ -282,9 +290,13 @@ def check_kills(c, a):
                           f"{time.monotonic() - started:.2f} s into the session", []))
             survived += ok
             continue
-        time.sleep(value)
+        # the delay: its fraction of half the uninterrupted time left per kill left, so that the
+        # campaign is still going at the last kill even on a machine twice as fast as it was then
+        left = 1 - done_runs(db) / total
+        delay = max(0.05, value * left * ref_seconds / (2 * (a.kills - i + 1)))
+        time.sleep(delay)
         if proc.poll() is not None:
-            f.expect(False, f"kill {i}: the campaign ended (exit {proc.returncode}) before the kill at {value} s")
+            f.expect(False, f"kill {i}: the campaign ended (exit {proc.returncode}) before the kill at {delay:.2f} s")
             break
         if kind == "worker" and not wait_for(lambda: bool(workers(proc.pid)), 5):
             kind = "coordinator"  # no worker to kill at this moment
@@ -347,19 +359,29 @@ def check_stopped(c, a):
     pid, what = simulating()[0]
     rid = what.split()[1]
     os.kill(pid, signal.SIGSTOP)
+    stopped_at = time.monotonic()
     print(f"stopped: SIGSTOP to the worker of run {rid} (pid {pid}); --timeout {a.timeout}", flush=True)
-    rc = proc.wait(timeout=a.timeout + 600)
+
+    def failed():
+        try:
+            return query(db, "SELECT status FROM runs WHERE id = ?", (rid,))[0][0] == "failed"
+        except sqlite3.Error:
+            return False
+    wait_for(lambda: failed() or proc.poll() is not None, a.timeout + 600)
+    held = time.monotonic() - stopped_at
+    rc = proc.wait(timeout=3600)
     seconds = time.monotonic() - t0
     f.expect(rc == 1, f"campaign run exited {rc}, not 1 (a run failed)")
     err = query(db, "SELECT status, error FROM runs WHERE id = ?", (rid,))
-    print(f"  run {rid}: {err}; campaign ended after {seconds:.0f} s", flush=True)
+    print(f"  run {rid}: {err}, recorded {held:.1f} s after the SIGSTOP; campaign ended after {seconds:.0f} s",
+          flush=True)
     f.expect(err and err[0][0] == "failed" and "timeout" in (err[0][1] or ""),
              f"run {rid} is not recorded failed with its timeout: {err}")
     others = query(db, "SELECT COUNT(*) FROM runs WHERE id != ? AND status != 'done'", (rid,))[0][0]
     f.expect(others == 0, f"{others} other run(s) did not finish: the campaign did not go on")
     # continued by the coordinator at its timeout, it writes its checkpoint and ends at once, well
     # within the 30 s after which a worker that ignores SIGTERM is killed
-    f.expect(seconds < a.timeout + 20, f"the stopped worker held the campaign {seconds:.0f} s")
+    f.expect(held < a.timeout + 20, f"the stopped worker was recorded failed only {held:.0f} s after it stopped")
     rc = c.start(db, work, os.path.join(d, "retry.txt"), "--retry-failed").wait()
     f.expect(rc == 0, f"--retry-failed exited {rc}")
     print(f"  --retry-failed: {[l for l in read(os.path.join(d, 'retry.txt')).splitlines() if rid in l][-1:]}")
