@@ -214,6 +214,11 @@ void Hdf5File::flush() {
   Where{path_.string(), ""}.check(H5Fflush(file_.get(), H5F_SCOPE_LOCAL), "cannot flush file");
 }
 
+void Hdf5File::close() {
+  flush();
+  Where{path_.string(), ""}.check(file_.close(), "cannot close file");
+}
+
 // --- names -------------------------------------------------------------------
 
 bool Hdf5File::has(std::string_view name) const {

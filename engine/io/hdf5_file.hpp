@@ -90,6 +90,12 @@ class Hid {
     if (id_ >= 0 && closer_ != nullptr) closer_(id_);  // a destructor cannot report failure
   }
   [[nodiscard]] std::int64_t get() const { return id_; }
+  // Closes now and returns the close function's status (negative: it failed), leaving
+  // this empty: a writer must see a failed close, where HDF5 writes what it still holds.
+  [[nodiscard]] int close() {
+    const std::int64_t id = std::exchange(id_, -1);
+    return id >= 0 && closer_ != nullptr ? closer_(id) : 0;
+  }
 
  private:
   std::int64_t id_ = -1;
@@ -150,6 +156,10 @@ class Hdf5File {
 
   [[nodiscard]] const std::filesystem::path& path() const { return path_; }
   void flush();
+  // Flushes and closes the file, throwing Hdf5Error when either fails (a full disk, an
+  // I/O error): a writer calls it before sealing, since the destructor cannot report.
+  // Every dataset opened from this file must be closed first.
+  void close();
 
   // 1-D datasets. Writing a name that already exists throws (HDF5 never reclaims
   // the space of a deleted dataset, so silent replacement would bloat files).

@@ -124,6 +124,7 @@ void save_bed(const std::string& path, const SoilBed& bed, const std::string& ke
     file.write_attribute("/", "solid_fraction", f.solid_fraction);
     file.write_attribute("/", "coordination", f.coordination);
     file.write_attribute("/", "build_seconds", f.build_seconds);
+    file.close();
   }
   dem::io::seal_file(out.temp_path(), kSealKind, key_hash(key_text));
   out.commit();

@@ -203,6 +203,7 @@ void write_checkpoint(const std::filesystem::path& path, const dem::Checkpoint& 
     f.write_attribute("/", "worst_overlap_ratio", c.contacts.worst_overlap_ratio);
     f.write_attribute("/", "worst_i", c.contacts.worst_i);
     f.write_attribute("/", "worst_j", c.contacts.worst_j);
+    f.close();
   }
   dem::io::seal_file(out.temp_path(), kSealKind, fingerprint);
   out.commit();

@@ -117,6 +117,7 @@ void write_snapshot_content(const std::filesystem::path& path, const dem::Scene&
   file.write_attribute("/", "particles", static_cast<std::int64_t>(n));
   file.write_attribute("/", "spheres", scene.sphere_count);
   file.write_attribute("/", "bodies", static_cast<std::int64_t>(bodies));
+  file.close();
 }
 
 std::string data_item(const std::string& h5_ref, const std::string& dataset,

@@ -145,7 +145,9 @@ void TimeSeriesWriter::close() {
   if (!file_) return;
   flush();
   datasets_.clear();  // datasets before the file: HDF5 keeps a file open while objects are
+  dem::io::Hdf5File file = std::move(*file_);  // closed (or failed to) for good
   file_.reset();
+  file.close();
   if (options_.truncate && !options_.identity.empty()) dem::io::seal_file(path_, kSealKind, options_.identity);
 }
 

@@ -1,7 +1,11 @@
 // The soil-bed procedure (PAPER.md §3): determinism, carving to the profile at
 // constant depth, frozen bottom and edges, figures, and the HDF5 round trip.
+#include <sys/resource.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <csignal>
+#include <filesystem>
 
 #include "io/hdf5_file.hpp"
 #include "terra/bed_file.hpp"
@@ -131,4 +135,46 @@ TEST_CASE("a bed saved to HDF5 loads back exactly, key and hash included", "[ter
     file.write_attribute("/", "content_hash", "0000000000000000");
   }
   CHECK_THROWS_WITH(terra::load_bed(path), Contains("damaged or edited") && Contains(path));
+}
+
+// A full disk, as a file-size limit (RLIMIT_FSIZE: writes past it fail with EFBIG, as
+// with ENOSPC) at every size below a whole bed's: each save either fails or leaves a bed
+// that loads back exactly. HDF5 writes its metadata when the file closes, so a save that
+// ignored a failed close sealed and cached a truncated bed (found by the chaos checks).
+TEST_CASE("a bed saved on a full disk fails, never leaving a sealed bed that cannot be read", "[terra][bed]") {
+  const terra::BedParams bp = rough_bed();
+  const terra::SoilBed bed = terra::tile_and_carve(shared_block(), bp, small_block().material, 1);
+  const std::string key_text = terra::bed_key_text(small_block(), bp);
+  const std::string whole = std::string(WHEELSOIL_TEST_TMP) + "/bed_whole.h5";
+  terra::save_bed(whole, bed, key_text);
+  const auto size = static_cast<rlim_t>(std::filesystem::file_size(whole));
+  rlimit unlimited{};
+  REQUIRE(getrlimit(RLIMIT_FSIZE, &unlimited) == 0);
+  const auto previous = std::signal(SIGXFSZ, SIG_IGN);  // a write past the limit fails instead of killing
+  int failed = 0, saved = 0;
+  for (rlim_t limit = 1024; limit < size + 4096; limit += 1024) {
+    const std::string path = std::string(WHEELSOIL_TEST_TMP) + "/bed_full_disk.h5";
+    std::filesystem::remove(path);
+    rlimit capped = unlimited;
+    capped.rlim_cur = limit;
+    REQUIRE(setrlimit(RLIMIT_FSIZE, &capped) == 0);
+    bool threw = false;
+    try {
+      terra::save_bed(path, bed, key_text);
+    } catch (const std::exception&) {
+      threw = true;
+    }
+    REQUIRE(setrlimit(RLIMIT_FSIZE, &unlimited) == 0);
+    INFO("file size limit " << limit << " bytes of a " << size << "-byte bed");
+    if (threw) {
+      ++failed;
+      CHECK_FALSE(std::filesystem::exists(path));  // nothing under the bed's name
+    } else {
+      ++saved;
+      CHECK(terra::load_bed(path).bed.spheres.size() == bed.spheres.size());
+    }
+  }
+  std::signal(SIGXFSZ, previous);
+  CHECK(failed > 0);  // the limits below the bed's size did bite
+  CHECK(saved > 0);   // and those above it did not
 }
