@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
+#include <cstdlib>
 #include <limits>
 #include <optional>
 #include <type_traits>
@@ -141,6 +143,27 @@ Where at_attribute(const std::string& file, std::string_view object, std::string
 
 void silence_hdf5_error_printing() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
 
+// libhdf5 1.10.8 crashes (SIGSEGV in H5_term_library -> H5F__close_cb) when its exit-time
+// cleanup meets a file whose close failed, as on a full disk: the process would die by a
+// signal instead of exiting with its error. So the library's own exit handler is
+// replaced by one that skips the cleanup once a close has failed.
+std::atomic<bool> g_close_failed{false};
+
+// Before the first HDF5 call, even a flag's (H5dont_atexit must precede the library's
+// initialisation, and H5F_ACC_* call H5open).
+void prepare_library() {
+  static const bool prepared = [] {
+    if (H5dont_atexit() >= 0)
+      std::atexit([] {
+        if (!g_close_failed.load()) H5close();
+      });
+    return true;
+  }();
+  (void)prepared;
+  silence_hdf5_error_printing();
+}
+
+
 // Rows per chunk: as asked, or about 64 KiB worth.
 hsize_t chunk_rows(const Compression& compression, ElementType type, std::size_t row_values) {
   if (compression.chunk_rows > 0) return compression.chunk_rows;
@@ -179,13 +202,15 @@ Hid create_dataset(hid_t file, const Where& at, std::string_view name, ElementTy
 
 }  // namespace
 
+void detail::note_close_failure() { g_close_failed.store(true); }
+
 const char* element_type_name(ElementType type) { return info(type).name; }
 
 // --- files -------------------------------------------------------------------
 
 namespace {
 Hid open_file(const std::filesystem::path& path, unsigned flags, const char* what) {
-  silence_hdf5_error_printing();
+  prepare_library();
   const Where at{path.string(), ""};
   if (flags == H5F_ACC_TRUNC) {
     const Hid fcpl = at.checked(H5Pcreate(H5P_FILE_CREATE), H5Pclose, "cannot create plist");
@@ -199,14 +224,17 @@ Hid open_file(const std::filesystem::path& path, unsigned flags, const char* wha
 }  // namespace
 
 Hdf5File Hdf5File::create(const std::filesystem::path& path) {
+  prepare_library();  // before the flag: HDF5's flag macros initialise the library
   return {open_file(path, H5F_ACC_TRUNC, "cannot create file"), path};
 }
 
 Hdf5File Hdf5File::open_read(const std::filesystem::path& path) {
+  prepare_library();  // before the flag: HDF5's flag macros initialise the library
   return {open_file(path, H5F_ACC_RDONLY, "cannot open file for reading"), path};
 }
 
 Hdf5File Hdf5File::open_rw(const std::filesystem::path& path) {
+  prepare_library();  // before the flag: HDF5's flag macros initialise the library
   return {open_file(path, H5F_ACC_RDWR, "cannot open file for writing"), path};
 }
 
@@ -215,8 +243,12 @@ void Hdf5File::flush() {
 }
 
 void Hdf5File::close() {
-  flush();
-  Where{path_.string(), ""}.check(file_.close(), "cannot close file");
+  const Where at{path_.string(), ""};
+  const herr_t flushed = H5Fflush(file_.get(), H5F_SCOPE_LOCAL);
+  if (flushed < 0) g_close_failed.store(true);  // the close must write what the flush could not
+  const herr_t closed = file_.close();
+  at.check(flushed, "cannot flush file");
+  at.check(closed, "cannot close file");
 }
 
 // --- names -------------------------------------------------------------------
@@ -285,12 +317,13 @@ void Hdf5File::write_raw(std::string_view name, ElementType type, const void* da
     chunk = shape;
     chunk[0] = std::min(shape[0], chunk_rows(compression, type, shape.size() == 2 ? shape[1] : 1));
   }
-  const Hid dataset = create_dataset(file_.get(), at, name, type, shape, {}, chunk,
-                                     chunk.empty() ? 0 : compression.deflate_level);
+  Hid dataset = create_dataset(file_.get(), at, name, type, shape, {}, chunk,
+                               chunk.empty() ? 0 : compression.deflate_level);
   if (!empty) {
     at.check(H5Dwrite(dataset.get(), info(type).native, H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
              "cannot write dataset");
   }
+  at.check(dataset.close(), "cannot write dataset (on closing it)");  // HDF5 may write the data only now
 }
 
 Hid Hdf5File::open_dataset(std::string_view name, ElementType type, int rank,

@@ -69,6 +69,9 @@ struct Matrix {
 };
 
 namespace detail {
+// Called when closing an identifier failed (hdf5_file.cpp says why it is remembered).
+void note_close_failure();
+
 // Owns one HDF5 identifier (hid_t is int64_t since HDF5 1.10) and its close function.
 class Hid {
  public:
@@ -87,14 +90,16 @@ class Hid {
   Hid(const Hid&) = delete;
   Hid& operator=(const Hid&) = delete;
   ~Hid() {
-    if (id_ >= 0 && closer_ != nullptr) closer_(id_);  // a destructor cannot report failure
+    if (close() < 0) note_close_failure();  // a destructor cannot report it otherwise
   }
   [[nodiscard]] std::int64_t get() const { return id_; }
   // Closes now and returns the close function's status (negative: it failed), leaving
   // this empty: a writer must see a failed close, where HDF5 writes what it still holds.
   [[nodiscard]] int close() {
     const std::int64_t id = std::exchange(id_, -1);
-    return id >= 0 && closer_ != nullptr ? closer_(id) : 0;
+    const int status = id >= 0 && closer_ != nullptr ? closer_(id) : 0;
+    if (status < 0) note_close_failure();
+    return status;
   }
 
  private:

@@ -171,7 +171,13 @@ TEST_CASE("a bed saved on a full disk fails, never leaving a sealed bed that can
       CHECK_FALSE(std::filesystem::exists(path));  // nothing under the bed's name
     } else {
       ++saved;
-      CHECK(terra::load_bed(path).bed.spheres.size() == bed.spheres.size());
+      const terra::LoadedBed loaded = terra::load_bed(path);
+      REQUIRE(loaded.bed.spheres.size() == bed.spheres.size());
+      bool same = true;  // every value, bit for bit: data HDF5 failed to write would read as zeros
+      for (size_t i = 0; i < bed.spheres.size(); ++i)
+        same &= loaded.bed.spheres[i].position == bed.spheres[i].position &&
+                loaded.bed.spheres[i].radius == bed.spheres[i].radius;
+      CHECK(same);
     }
   }
   std::signal(SIGXFSZ, previous);
