@@ -1,7 +1,7 @@
 # The cross-check against LIGGGHTS 3.8, the paper's engine (PAPER.md §1b). Slow-ish
 # (about a minute) and needs `liggghts` (apt-get install liggghts), so it carries the
 # label `liggghts`, which the default test presets exclude. Run it with
-#   ctest --test-dir build/release -L liggghts --output-on-failure
+#   ctest --preset liggghts          (.ci/run does, after installing liggghts)
 # It exits 77 (skipped) when liggghts is not installed.
 find_package(Python3 COMPONENTS Interpreter)
 if(NOT Python3_Interpreter_FOUND)
