@@ -29,6 +29,7 @@ add_library(campaign_core STATIC
   report/html/report_page.cpp
   report/html/study_report.cpp
   report/paper_tables.cpp
+  report/replicates.cpp
   report/table.cpp
   run/coordinator.cpp
   run/coordinator_lock.cpp
@@ -52,6 +53,7 @@ add_library(campaign_core STATIC
   store/scheduler_jobs.cpp
   store/series_samples.cpp
   store/sqlite_db.cpp
+  study/replicates.cpp
   study/study.cpp
   study/units.cpp
   study/yaml_doc.cpp

@@ -1,6 +1,7 @@
-// campaign export <study> --table percent-change|spread|slip-curve|series|accuracy-cost:
-// the paper's tables from the database (PAPER.md §7; Figs. 5, 7, 12, 13) and the
-// fidelity ladder's (report/accuracy_cost.hpp), as Markdown or CSV.
+// campaign export <study> --table percent-change|spread|slip-curve|series|accuracy-cost|replicates:
+// the paper's tables from the database (PAPER.md §7; Figs. 5, 7, 12, 13), the fidelity
+// ladder's (report/accuracy_cost.hpp) and the spread between replicates
+// (report/replicates.hpp), as Markdown or CSV.
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <fmt/format.h>
@@ -17,6 +18,7 @@
 #include "common/error.hpp"
 #include "report/accuracy_cost.hpp"
 #include "report/paper_tables.hpp"
+#include "report/replicates.hpp"
 #include "report/table.hpp"
 #include "store/campaign_store.hpp"
 #include "store/database_file.hpp"
@@ -87,6 +89,13 @@ void accuracy_cost(SqliteDb& db, const ExportOptions& o, const std::string& stud
                     "of zero.\n");
 }
 
+// Per point: its beds' means combined, the spread between beds and one run's error.
+void replicates(SqliteDb& db, const ExportOptions& o, const std::string& study, std::ostream& out) {
+  const TableFormat f = table_format(o.format);
+  replicates_table(point_results(db, study, o.preset), f).print(out, f);
+  if (f == TableFormat::kMarkdown) fmt::print(out, "\n{}\n", kReplicatesNote);
+}
+
 int export_table(ExportOptions o, const CliStreams& io) {
   const std::optional<std::string> study = study_name_or_report("export", o.study, o.preset, io.err);
   if (!study) return kExitBadInput;
@@ -99,6 +108,7 @@ int export_table(ExportOptions o, const CliStreams& io) {
   else if (o.table == "spread") spread_table(db, name, o.preset).print(out, table_format(o.format));
   else if (o.table == "slip-curve") slip_curve_table(slip_curve_rows(db, name, o.preset)).print(out, table_format(o.format));
   else if (o.table == "accuracy-cost") accuracy_cost(db, o, name, out);
+  else if (o.table == "replicates") replicates(db, o, name, out);
   else series(db, o, name, out);
   if (o.out.empty()) io.out << out.str();
   else wheelsoil::write_file_atomically(o.out, out.str());
@@ -115,8 +125,9 @@ Subcommand add_export_command(CLI::App& parent, const CliStreams& streams) {
   CLI::App* cmd = parent.add_subcommand("export", "Export the paper's tables for a study from the database");
   auto o = std::make_shared<ExportOptions>();
   cmd->add_option("study", o->study, "study file or name")->required();
-  cmd->add_option("--table", o->table, "percent-change, spread, slip-curve, series or accuracy-cost")
-      ->required()->check(CLI::IsMember({"percent-change", "spread", "slip-curve", "series", "accuracy-cost"}));
+  cmd->add_option("--table", o->table, "percent-change, spread, slip-curve, series, accuracy-cost or replicates")
+      ->required()->check(CLI::IsMember({"percent-change", "spread", "slip-curve", "series", "accuracy-cost",
+                                         "replicates"}));
   cmd->add_option("--preset", o->preset, "preset (default: the study's default_preset)");
   cmd->add_option("--format", o->format, "md or csv")->check(CLI::IsMember({"md", "csv", "text"}))
       ->capture_default_str();

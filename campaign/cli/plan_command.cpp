@@ -96,6 +96,34 @@ void print_slurm_plan(const Study& study, const PlanOptions& o, const CostModel&
              cores, slots, walls.empty() ? 0.0 : *std::max_element(walls.begin(), walls.end()) / 3600);
 }
 
+// With replicates: how many points and beds, and what the replicates beyond the first cost.
+void print_replicates(const Study& study, const std::map<std::string, RunStatus>& statuses, const CostModel& model,
+                      std::ostream& out) {
+  if (study.replicates <= 1) return;
+  int points = 0, extra = 0, extra_left = 0;
+  double all_seconds = 0, extra_seconds = 0, extra_seconds_left = 0;
+  for (const StudyRun& r : study.runs) {
+    const double seconds = model.core_seconds(r.scene);
+    all_seconds += seconds;
+    if (r.replicate == 0) {
+      ++points;
+      continue;
+    }
+    ++extra;
+    extra_seconds += seconds;
+    const auto it = statuses.find(r.id);
+    if (it == statuses.end() || it->second != RunStatus::kDone) {
+      ++extra_left;
+      extra_seconds_left += seconds;
+    }
+  }
+  fmt::print(out,
+             "replicates: {} beds of different seeds per point ({} points); replicates 1-{}: {} runs, {:.2f} of the "
+             "study's {:.2f} core-hours ({} runs, {:.2f} core-hours not done)\n",
+             study.replicates, points, study.replicates - 1, extra, extra_seconds / 3600, all_seconds / 3600,
+             extra_left, extra_seconds_left / 3600);
+}
+
 int plan(const PlanOptions& o, const CliStreams& io) {
   const std::optional<Study> loaded = load_study_or_report("plan", o.study, o.preset, io.err);
   if (!loaded) return 2;
@@ -109,6 +137,8 @@ int plan(const PlanOptions& o, const CliStreams& io) {
   }
   const std::filesystem::path beds = std::filesystem::path(o.work_dir) / "beds";
   Table t{{"run", "status", "bed", "sim s", "steps", "spheres~", "core-h~", "label"}, {}};
+  const bool replicated = study.replicates > 1;  // a column for the replicate only when there are several
+  if (replicated) t.header.insert(t.header.begin() + 3, "rep");
   for (const StudyRun& r : study.runs) {
     const auto it = statuses.find(r.id);
     const std::string status = it == statuses.end() ? "new" : std::string(status_text(it->second));
@@ -116,6 +146,7 @@ int plan(const PlanOptions& o, const CliStreams& io) {
     t.rows.push_back({r.id, status, r.bed_key.substr(0, 8), fmt::format("{:.2f}", cost.simulated_seconds),
                       fmt::format("{:.0f}", cost.steps), fmt::format("{:.0f}", cost.spheres),
                       fmt::format("{:.3f}", cost.core_seconds / 3600), r.label});
+    if (replicated) t.rows.back().insert(t.rows.back().begin() + 3, std::to_string(r.replicate));
   }
   const PresetCost left = preset_cost(study, statuses, model);
   fmt::print(io.out, "study {} (preset {} of: {}) from {}\n", study.name, study.preset,
@@ -137,6 +168,7 @@ int plan(const PlanOptions& o, const CliStreams& io) {
              study.merged_duplicates ? fmt::format(", {} duplicates merged", study.merged_duplicates) : "",
              bed_list.size(), cached, beds.string(), bed_list.size() - cached, left.core_seconds_left / 3600,
              estimated_wall_seconds(left, jobs) / 60, jobs, model.source);
+  print_replicates(study, statuses, model, io.out);
   if (o.executor == "slurm") print_slurm_plan(study, o, model, statuses, io.out);
   return 0;
 }

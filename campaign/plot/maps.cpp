@@ -1,9 +1,11 @@
 // Figs. 12b, 13b: the change of mean drawbar pull or torque of each rough profile
 // against the flat control, amplitude x wavenumber, one panel per slip, from the
-// percent_change view (the numbers `campaign export --table percent-change` prints).
+// numbers `campaign export --table percent-change` prints (percent_change_grid:
+// replicates of a point combined).
 #include <algorithm>
 #include <map>
 #include <set>
+#include <stdexcept>
 
 #include "plot/data.hpp"
 #include "plot/figures.hpp"
@@ -29,20 +31,22 @@ std::string applies_to_rough(PlotContext& ctx) {
 
 Drawing percent_change_map(PlotContext& ctx, const Quantity& q) {
   const std::string figure = "percent-change-" + q.slug;
-  Statement rows = ctx.db.prepare(fmt::format(
-      "SELECT slip, amplitude, wavenumber, {0}_pct, {0}_pct_se FROM percent_change "
-      "WHERE study = ? AND preset = ? ORDER BY slip, amplitude, wavenumber", q.column));
-  rows.bind(1, ctx.study).bind(2, ctx.preset);
-  std::map<double, std::vector<Cell>> by_slip;
-  std::set<double> amplitudes, wavenumbers;
-  for (Statement& r : rows.rows()) {
-    by_slip[r.column_double(0)].push_back(
-        {r.column_double(1), r.column_double(2), value_or_nan(r, 3), value_or_nan(r, 4)});
-    amplitudes.insert(r.column_double(1));
-    wavenumbers.insert(r.column_double(2));
+  PercentChangeGrid grid;
+  try {
+    grid = percent_change_grid(ctx.db, ctx.study, ctx.preset);
+  } catch (const std::runtime_error& e) {
+    missing(ctx, figure, e.what());  // two runs for one cell: no map rather than a guess
   }
+  const bool torque = q.column == "torque";
+  std::map<double, std::vector<Cell>> by_slip;
+  const std::set<double>& amplitudes = grid.amplitudes;
+  const std::set<double>& wavenumbers = grid.wavenumbers;
+  for (const auto& [slip, cells] : grid.by_slip)
+    for (const auto& [profile, c] : cells)
+      by_slip[slip].push_back({profile.first, profile.second, torque ? c.torque : c.drawbar_pull,
+                               torque ? c.torque_se : c.drawbar_pull_se});
   if (by_slip.empty())
-    missing(ctx, figure, "no rough run has a done flat control of the same slip (view percent_change is empty)");
+    missing(ctx, figure, "no rough run has a done flat control of the same slip");
   const auto index = [](const std::set<double>& s, double v) { return std::distance(s.begin(), s.find(v)); };
 
   std::ofstream out = data_file(ctx, figure + ".dat",
@@ -89,7 +93,7 @@ Drawing percent_change_map(PlotContext& ctx, const Quantity& q) {
         slip, figure, block, block, block);
     ++block;
   }
-  d.notes.push_back(fmt::format("{}: from view percent_change (as campaign export --table percent-change)", figure));
+  d.notes.push_back(fmt::format("{}: as campaign export --table percent-change (replicates of a point combined)", figure));
   if (const std::string n = not_done_note(ctx); !n.empty()) d.notes.push_back(figure + ": " + n);
   return d;
 }

@@ -17,19 +17,16 @@ std::string applies_to_flat_sweep(PlotContext& ctx) {
 
 Drawing slip_curve(PlotContext& ctx) {
   const char* figure = "slip-curve";
-  Statement rows = ctx.db.prepare(std::string(
-      "SELECT slip, drawbar_pull, drawbar_pull_se, sinkage, sinkage_se, torque, torque_se, experiment FROM run_results "
-      "WHERE study = ? AND preset = ? AND status = 'done' AND ") + kFlatDriveRuns + " ORDER BY slip");
-  rows.bind(1, ctx.study).bind(2, ctx.preset);
   std::ofstream out = data_file(ctx, "slip-curve.dat",
-                                "slip, drawbar pull N, its SE, sinkage mm, its SE, torque N m, its SE");
+                                "slip, drawbar pull N, its SE, sinkage mm, its SE, torque N m, its SE "
+                                "(replicates of a point combined, as campaign export --table slip-curve)");
   int n = 0;
   bool mer_flat = false;
-  for (Statement& r : rows.rows()) {
-    out << dat(r.column_double(0)) << ' ' << dat(value_or_nan(r, 1)) << ' ' << dat(value_or_nan(r, 2)) << ' '
-        << dat(1e3 * value_or_nan(r, 3)) << ' ' << dat(1e3 * value_or_nan(r, 4)) << ' ' << dat(value_or_nan(r, 5))
-        << ' ' << dat(value_or_nan(r, 6)) << '\n';
-    mer_flat = mer_flat || r.column_text(7) == "rough_drive";
+  for (const SlipCurveRow& r : slip_curve_rows(ctx.db, ctx.study, ctx.preset)) {
+    out << dat(r.slip) << ' ' << dat(r.drawbar_pull.mean) << ' ' << dat(r.drawbar_pull.std_error) << ' '
+        << dat(1e3 * r.sinkage.mean) << ' ' << dat(1e3 * r.sinkage.std_error) << ' ' << dat(r.torque.mean) << ' '
+        << dat(r.torque.std_error) << '\n';
+    mer_flat = mer_flat || r.experiment == "rough_drive";
     ++n;
   }
   if (n == 0) missing(ctx, figure, "no done flat-soil drive run");

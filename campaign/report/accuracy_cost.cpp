@@ -6,6 +6,8 @@
 #include <cmath>
 #include <map>
 
+#include "report/replicates.hpp"
+
 namespace campaign {
 
 namespace {
@@ -14,6 +16,29 @@ double column(Statement& row, int c) { return row.column_is_null(c) ? NAN : row.
 
 MeanWithError difference(const MeanWithError& a, const MeanWithError& b) {
   return {a.mean - b.mean, std::hypot(a.std_error, b.std_error)};
+}
+
+// One row per level: the replicates' means combined (report/replicates.hpp), the cost
+// that of one run of the level (the mean over its replicates), the first run's id.
+std::vector<AccuracyCostRow> combined_replicates(SqliteDb& db, const std::vector<AccuracyCostRow>& runs) {
+  std::vector<std::string> ids;
+  for (const AccuracyCostRow& r : runs) ids.push_back(r.run_id);
+  std::vector<AccuracyCostRow> levels;
+  for (const std::vector<std::size_t>& group : replicate_groups(db, ids)) {
+    AccuracyCostRow level = runs[group.front()];
+    level.wall_seconds = level.cpu_seconds = 0;
+    for (std::size_t i : group) {
+      level.run_ids.push_back(runs[i].run_id);
+      level.wall_seconds += runs[i].wall_seconds / static_cast<double>(group.size());
+      level.cpu_seconds += runs[i].cpu_seconds / static_cast<double>(group.size());
+    }
+    const ReplicateMeans means = combine_rows(runs, group);
+    level.drawbar_pull = means.drawbar_pull.combined;
+    level.torque = means.torque.combined;
+    level.sinkage = means.sinkage.combined;
+    levels.push_back(std::move(level));
+  }
+  return levels;
 }
 
 std::string scene_of(double slip, double amplitude, double wavenumber) {
@@ -43,9 +68,10 @@ std::vector<AccuracyCostRow> accuracy_cost_rows(SqliteDb& db, const std::string&
       // a run recorded before CPU time was: its wall seconds times its threads
       "COALESCE(NULLIF(r.cpu_seconds, 0), r.wall_seconds * (SELECT threads FROM runs WHERE id = r.run_id)), "
       "r.drawbar_pull, r.drawbar_pull_se, r.torque, r.torque_se, r.sinkage, r.sinkage_se "
-      "FROM run_results r WHERE r.study = ? AND r.preset = ? AND r.status = 'done'");
+      "FROM run_results r JOIN study_runs m ON m.study = r.study AND m.preset = r.preset AND m.run_id = r.run_id "
+      "WHERE r.study = ? AND r.preset = ? AND r.status = 'done' ORDER BY m.position");
   q.bind(1, study).bind(2, preset);
-  std::map<std::string, std::vector<AccuracyCostRow>> by_scene;
+  std::vector<AccuracyCostRow> done;
   for (Statement& row : q.rows()) {
     AccuracyCostRow r;
     r.run_id = row.column_text(0);
@@ -63,8 +89,10 @@ std::vector<AccuracyCostRow> accuracy_cost_rows(SqliteDb& db, const std::string&
     r.drawbar_pull = {column(row, 14), column(row, 15)};
     r.torque = {column(row, 16), column(row, 17)};
     r.sinkage = {column(row, 18), column(row, 19)};
-    by_scene[r.scene].push_back(r);
+    done.push_back(r);
   }
+  std::map<std::string, std::vector<AccuracyCostRow>> by_scene;
+  for (AccuracyCostRow& level : combined_replicates(db, done)) by_scene[level.scene].push_back(std::move(level));
   std::vector<AccuracyCostRow> out;
   for (auto& [scene, runs] : by_scene) {
     // cheapest first; the finest (most soil particles, then smallest step) is the reference
@@ -114,7 +142,7 @@ Table accuracy_cost_table(const std::vector<AccuracyCostRow>& rows, TableFormat 
                       std::isfinite(r.cpu_seconds) ? fmt::format("{:.3f}", r.cpu_seconds / 3600) : "-",
                       cell(r.drawbar_pull, 1, 2), cell(r.torque, 1, 3), cell(r.sinkage, 1e3, 2),
                       diff(r.drawbar_pull_diff, 1, 2), diff(r.torque_diff, 1, 3), diff(r.sinkage_diff, 1e3, 2),
-                      r.run_id});
+                      runs_cell(r.run_ids)});
   }
   return t;
 }

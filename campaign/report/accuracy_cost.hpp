@@ -13,14 +13,15 @@
 namespace campaign {
 
 struct AccuracyCostRow {
-  std::string run_id, label;
+  std::string run_id, label;  // the level's first run (replicate 0)
+  std::vector<std::string> run_ids;  // all its replicates' runs (report/replicates.hpp), first run first
   std::string scene;  // "flat, slip 0.30" or "A 19.5 mm, ω_p 32.2 rad/m, slip 0.05"
   double grain_scale = 0.0;   // smallest grain / the paper's 4 mm
   double member_scale = 0.0, depth = 0.0, dt = 0.0;
   long soil_particles = 0, wheel_members = 0;
   long steps = 0;
   // cpu: the workers' CPU seconds; for a run recorded before they were (schema 3), its
-  // wall seconds times its threads
+  // wall seconds times its threads; with replicates, the mean over them (one run's cost)
   double wall_seconds = 0.0, cpu_seconds = 0.0;
   MeanWithError drawbar_pull, torque, sinkage;
   // this run minus the scene's finest run (most soil particles), and the standard
@@ -29,8 +30,8 @@ struct AccuracyCostRow {
   bool finest = false;
 };
 
-// The done runs of the study's preset, grouped by scene, each group from the cheapest
-// to the finest run.
+// The done runs of the study's preset, replicates of a level combined, grouped by scene,
+// each group from the cheapest to the finest level.
 std::vector<AccuracyCostRow> accuracy_cost_rows(SqliteDb& db, const std::string& study, const std::string& preset);
 
 Table accuracy_cost_table(const std::vector<AccuracyCostRow>& rows, TableFormat format);

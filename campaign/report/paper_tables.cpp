@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "report/replicates.hpp"
+
 namespace campaign {
 
 namespace {
@@ -14,7 +16,8 @@ double column(Statement& row, int c) { return row.column_is_null(c) ? NAN : row.
 }  // namespace
 
 const char* const kPercentChangeNote =
-    "Change = 100 (rough − flat) / |flat| ± its standard error (batch means of both runs, propagated); ~ marks a "
+    "Change = 100 (rough − flat) / |flat| ± its standard error (batch means of both runs, propagated; with "
+    "replicates, of both points' means over their beds, with the between-bed spread); ~ marks a "
     "change within two standard errors of zero. The paper labels ω_p \"cycles/m\"; the values are angular "
     "wavenumbers in rad/m (PAPER.md §6).";
 
@@ -22,24 +25,43 @@ bool within_two_standard_errors(double value, double std_error) {
   return !std::isfinite(std_error) || !(std::abs(value) >= 2 * std_error);
 }
 
+// 100 (rough - flat) / |flat| and its standard error to first order, the two taken as
+// independent (the formula of view percent_change, on the points' combined means).
+MeanWithError percent_change(const MeanWithError& rough, const MeanWithError& flat) {
+  const double ratio = rough.mean / flat.mean;
+  return {100.0 * (rough.mean - flat.mean) / std::abs(flat.mean),
+          100.0 * std::sqrt(rough.std_error * rough.std_error + ratio * ratio * flat.std_error * flat.std_error) /
+              std::abs(flat.mean)};
+}
+
 PercentChangeGrid percent_change_grid(SqliteDb& db, const std::string& study, const std::string& preset) {
-  Statement q = db.prepare(
-      "SELECT slip, amplitude, wavenumber, drawbar_pull_pct, drawbar_pull_pct_se, torque_pct, torque_pct_se, "
-      "run_id, flat_run_id FROM percent_change WHERE study = ? AND preset = ? ORDER BY slip, amplitude, wavenumber");
-  q.bind(1, study).bind(2, preset);
+  // points, so that replicates count once; a cell still has one rough point and one flat control
+  const std::vector<PointResult> points =
+      point_results(db, study, preset, "v.amplitude IS NOT NULL", "v.slip, v.amplitude, v.wavenumber, m.position");
+  std::map<double, const PointResult*> flat;
+  for (const PointResult& p : points)
+    if (p.amplitude == 0 && !flat.try_emplace(p.slip, &p).second)
+      throw std::runtime_error(fmt::format(
+          "two flat controls for slip {} (runs {} and {}): the study has more than one flat run for that slip that "
+          "differs in more than its bed's seed; give them different studies or presets",
+          p.slip, flat.at(p.slip)->run_ids.front(), p.run_ids.front()));
   PercentChangeGrid grid;
-  for (Statement& row : q.rows()) {
-    const double a = column(row, 1), w = column(row, 2);
-    // one rough run and one flat control per cell, or the table would be a guess
-    const auto [cell, fresh] = grid.by_slip[column(row, 0)].try_emplace(
-        {a, w}, PercentChangeCell{column(row, 3), column(row, 4), column(row, 5), column(row, 6)});
+  for (const PointResult& p : points) {
+    const auto control = flat.find(p.slip);
+    if (!(p.amplitude > 0) || control == flat.end()) continue;
+    const PointResult& f = *control->second;
+    const MeanWithError dp = percent_change(p.drawbar_pull.combined, f.drawbar_pull.combined);
+    const MeanWithError torque = percent_change(p.torque.combined, f.torque.combined);
+    const auto [cell, fresh] = grid.by_slip[p.slip].try_emplace(
+        {p.amplitude, p.wavenumber}, PercentChangeCell{dp.mean, dp.std_error, torque.mean, torque.std_error});
     if (!fresh)
       throw std::runtime_error(fmt::format(
           "two comparisons for slip {} A {} m ω_p {} rad/m (runs {} against {}, and another): the study has more "
-          "than one run or flat control for that cell; give them different studies or presets",
-          column(row, 0), a, w, row.column_text(7), row.column_text(8)));
-    grid.amplitudes.insert(a);
-    grid.wavenumbers.insert(w);
+          "than one run for that cell that differs in more than its bed's seed; give them different studies or "
+          "presets",
+          p.slip, p.amplitude, p.wavenumber, p.run_ids.front(), f.run_ids.front()));
+    grid.amplitudes.insert(p.amplitude);
+    grid.wavenumbers.insert(p.wavenumber);
   }
   return grid;
 }
@@ -98,16 +120,10 @@ Table spread_table(SqliteDb& db, const std::string& study, const std::string& pr
 }
 
 std::vector<SlipCurveRow> slip_curve_rows(SqliteDb& db, const std::string& study, const std::string& preset) {
-  Statement q = db.prepare(std::string(
-      "SELECT run_id, experiment, slip, held_slip, drawbar_pull, drawbar_pull_se, torque, torque_se, sinkage, "
-      "sinkage_se FROM run_results WHERE study = ? AND preset = ? AND status = 'done' AND ") + kFlatDriveRuns +
-      " ORDER BY slip, run_id");
-  q.bind(1, study).bind(2, preset);
   std::vector<SlipCurveRow> out;
-  for (Statement& row : q.rows())
-    out.push_back({row.column_text(0), row.column_text(1), column(row, 2), column(row, 3),
-                   {column(row, 4), column(row, 5)}, {column(row, 6), column(row, 7)},
-                   {column(row, 8), column(row, 9)}});
+  for (const PointResult& p : point_results(db, study, preset, kFlatDriveRuns, "v.slip, v.run_id"))
+    out.push_back({p.run_ids, p.experiment, p.slip, p.held_slip, p.drawbar_pull.combined, p.torque.combined,
+                   p.sinkage.combined});
   return out;
 }
 
@@ -117,7 +133,7 @@ Table slip_curve_table(const std::vector<SlipCurveRow>& rows) {
     t.rows.push_back({number_cell(r.slip, 3), number_cell(r.held_slip, 4),
                       error_cell(r.drawbar_pull.mean, r.drawbar_pull.std_error, 2),
                       error_cell(r.torque.mean, r.torque.std_error, 3),
-                      error_cell(1e3 * r.sinkage.mean, 1e3 * r.sinkage.std_error, 2), r.run_id});
+                      error_cell(1e3 * r.sinkage.mean, 1e3 * r.sinkage.std_error, 2), runs_cell(r.run_ids)});
   return t;
 }
 

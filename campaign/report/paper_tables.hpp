@@ -26,7 +26,8 @@ struct MeanWithError {
 // error) cannot be told from none: the "~" of every table.
 bool within_two_standard_errors(double value, double std_error);
 
-// One rough run against the flat control of its slip (view percent_change), in %.
+// One rough point against the flat control of its slip, in % (view percent_change's
+// formula, on the means of each point's replicates: report/replicates.hpp).
 struct PercentChangeCell {
   double drawbar_pull, drawbar_pull_se, torque, torque_se;
 };
@@ -37,7 +38,8 @@ struct PercentChangeGrid {
   std::set<double> amplitudes, wavenumbers;  // every table's rows and columns, ascending
 };
 
-// Throws std::runtime_error when a cell has two rough runs or flat controls.
+// Throws std::runtime_error when a cell has two rough points or flat controls (runs that
+// differ in more than the bed's seed).
 PercentChangeGrid percent_change_grid(SqliteDb& db, const std::string& study, const std::string& preset);
 
 // One table per slip and quantity (drawbar pull, then torque): a row per amplitude, a
@@ -56,9 +58,10 @@ extern const char* const kPercentChangeNote;  // what the cells mean, below the 
 // Figs. 12a, 13a: min, quartiles and max per run (view spreads).
 Table spread_table(SqliteDb& db, const std::string& study, const std::string& preset);
 
-// Fig. 5: the means of the flat-soil drive runs against slip.
+// Fig. 5: the means of the flat-soil drive points against slip (replicates combined).
 struct SlipCurveRow {
-  std::string run_id, experiment;
+  std::vector<std::string> run_ids;  // the point's runs, replicate 0 first
+  std::string experiment;
   double slip, held_slip;
   MeanWithError drawbar_pull, torque, sinkage;
 };

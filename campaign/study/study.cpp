@@ -7,6 +7,7 @@
 #include <memory>
 #include <unordered_set>
 
+#include "study/replicates.hpp"
 #include "terra/bed_file.hpp"
 
 namespace campaign {
@@ -31,12 +32,18 @@ void check_path(const YamlNode& at, const std::string& path) {
             "see campaign/scene/scene_file.hpp)");
 }
 
-// A scene-shaped map ({experiment: ..., bed: {amplitude: ...}}) as one layer.
-Overrides scene_layer(const YamlNode& scene) {
+// A scene-shaped map ({experiment: ..., bed: {amplitude: ...}}) as one layer. A
+// preset's map may also say how many replicates it runs (read by preset_replicates).
+enum class Layer { kScene, kPreset };
+Overrides scene_layer(const YamlNode& scene, Layer kind = Layer::kScene) {
   Overrides layer;
   if (scene.is_null()) return layer;
   if (!scene.is_map()) scene.fail("expected a map of scene sections (wheel, bed, drive, outputs)");
   for (const auto& [section, node] : scene.entries()) {
+    if (kind == Layer::kPreset && section == "replicates") {
+      (void)replicate_count(node);
+      continue;
+    }
     if (section == "experiment") {
       layer.emplace_back(section, node);
       continue;
@@ -240,13 +247,32 @@ void check_all_matched(const YamlNode& excludes, const std::vector<int>& matched
       excludes.at(k).fail("this exclude entry matches no run of the matrix (a typo in a key or value?)");
 }
 
+// The preset's `replicates:`, else the file's, else 1.
+int preset_replicates(const YamlNode& root, const std::optional<YamlNode>& preset) {
+  const int file_wide = root.has("replicates") ? replicate_count(root.at("replicates")) : 1;  // checked either way
+  if (preset && preset->is_map() && preset->has("replicates")) return replicate_count(preset->at("replicates"));
+  return file_wide;
+}
+
+// Replicates 1 .. n-1 of every point, after all the points, so replicate 0 of each keeps
+// its place (and an interrupted campaign has every point once before it has any twice).
+void add_replicates(Study& study, std::unordered_set<std::string>& ids) {
+  const std::size_t points = study.runs.size();
+  for (int k = 1; k < study.replicates; ++k)
+    for (std::size_t p = 0; p < points; ++p) {
+      StudyRun r = replicate_of(study.runs[p], k);
+      if (ids.insert(r.id).second) study.runs.push_back(std::move(r));
+      else ++study.merged_duplicates;
+    }
+}
+
 }  // namespace
 
 Study load_study(const std::filesystem::path& path, const std::optional<std::string>& wanted) {
   const YamlDoc doc = load_yaml_file(path);
   const YamlNode root = doc.root();
   if (!root.is_map()) root.fail("a study file is a map with at least 'scene'");
-  root.check_keys({"study", "description", "scene", "default_preset", "presets", "matrix", "exclude"});
+  root.check_keys({"study", "description", "scene", "default_preset", "presets", "matrix", "exclude", "replicates"});
   Study study;
   study.file = path.string();
   study.name = root.optional<std::string>("study", path.stem().string());
@@ -260,7 +286,7 @@ Study load_study(const std::filesystem::path& path, const std::optional<std::str
     if (!presets->is_map()) presets->fail("expected a map of named presets");
     for (const auto& [name, node] : presets->entries()) {
       study.presets.push_back(name);
-      (void)scene_layer(node);  // every preset's keys are checked, not only the one run
+      (void)scene_layer(node, Layer::kPreset);  // every preset's keys are checked, not only the one run
     }
   }
   study.preset = wanted ? *wanted : root.optional<std::string>("default_preset", "base");
@@ -273,8 +299,10 @@ Study load_study(const std::filesystem::path& path, const std::optional<std::str
       if (!wanted && root.has("default_preset")) root.at("default_preset").fail(message);
       throw YamlError(study.file, 0, 0, message);
     }
-    preset = scene_layer(presets->at(study.preset));
+    preset = scene_layer(presets->at(study.preset), Layer::kPreset);
   }
+  study.replicates =
+      preset_replicates(root, presets && presets->has(study.preset) ? presets->find(study.preset) : std::nullopt);
   const Overrides scene = merge(base, preset);
 
   // the matrix: one block or a list of blocks
@@ -284,9 +312,12 @@ Study load_study(const std::filesystem::path& path, const std::optional<std::str
     else blocks.push_back(*matrix);
   }
   const std::optional<YamlNode> global_exclude = root.find("exclude");
+  std::unordered_set<std::string> ids;
   if (blocks.empty()) {
     const SceneFile s = resolve(root.at("scene"), scene, "of preset " + study.preset);
     study.runs.push_back({run_id(s), "(the study's one run)", {}, s, terra::bed_key(s.block, s.bed)});
+    ids.insert(study.runs.back().id);
+    add_replicates(study, ids);
     return study;
   }
   std::size_t planned = 0;
@@ -300,7 +331,6 @@ Study load_study(const std::filesystem::path& path, const std::optional<std::str
                              "the study, or narrow its lists", std::min(planned, kMaxStudyRuns * 1000),
                              combination_count(block), kMaxStudyRuns));
   }
-  std::unordered_set<std::string> ids;
   std::vector<int> global_matched;
   for (const YamlNode& block : blocks) {
     std::unordered_set<std::string> labels;  // a label is its block's values (two blocks may share rows)
@@ -327,6 +357,7 @@ Study load_study(const std::filesystem::path& path, const std::optional<std::str
     if (block.has("exclude")) check_all_matched(block.at("exclude"), block_matched);
   }
   if (global_exclude) check_all_matched(*global_exclude, global_matched);
+  add_replicates(study, ids);
   return study;
 }
 

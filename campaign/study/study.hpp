@@ -14,6 +14,7 @@
 //       set: {bed.amplitude: 0}                          # constants of this block
 //       exclude: [{bed.amplitude: 6.5 mm, drive.slip: 0.3}]
 //   exclude: [...]               # applies to every block
+//   replicates: 4                # each point on 4 beds of different seeds (a preset may set its own)
 //
 // A run's scene is base <- preset <- block set <- its matrix values (later wins;
 // a null value in a preset removes a key, so the scene's default applies).
@@ -33,6 +34,7 @@ struct StudyRun {
   std::vector<std::pair<std::string, std::string>> matrix_values;  // key, value as written
   SceneFile scene;
   std::string bed_key;  // terra::bed_key: runs with the same key share one bed
+  int replicate = 0;    // 0: the point's own bed; k > 0: its bed of another seed (study/replicates.hpp)
 };
 
 struct Study {
@@ -41,7 +43,9 @@ struct Study {
   std::string description;
   std::string preset;       // the one expanded
   std::vector<std::string> presets;  // all, in file order
-  std::vector<StudyRun> runs;        // matrix order, duplicates (same id) merged
+  int replicates = 1;                // beds per point: `replicates:` of the preset, else of the file
+  std::vector<StudyRun> runs;        // replicate 0 of every point in matrix order, then replicate 1, ...;
+                                     // duplicates (same id) merged
   int merged_duplicates = 0;
 };
 

@@ -9,6 +9,7 @@ target_compile_definitions(test_cli_app PRIVATE
   PROJECT_VERSION_FROM_CMAKE="${PROJECT_VERSION}")
 wheelsoil_add_test(test_run_one LABEL campaign SOURCES test_run_one.cpp LIBS campaign_core)
 wheelsoil_add_test(test_study LABEL campaign SOURCES test_study.cpp LIBS campaign_core)
+wheelsoil_add_test(test_replicates LABEL campaign SOURCES test_replicates.cpp LIBS campaign_core)
 wheelsoil_add_test(test_campaign_store LABEL campaign SOURCES test_campaign_store.cpp LIBS campaign_core)
 # Runs the real executable as a subprocess (workers are processes too).
 wheelsoil_add_test(test_campaign_run LABEL campaign SOURCES test_campaign_run.cpp LIBS campaign_core)
