@@ -110,8 +110,8 @@ std::string runs_cell(const std::vector<std::string>& run_ids) {
 const char* const kReplicatesNote =
     "Per point (runs alike but for the bed's seed): beds, the mean over beds ± the combined standard error "
     "sqrt(max(s², w²)/N); s, the standard deviation of the beds' means; w, the root mean square of the runs' "
-    "batch-means errors (one run's error); s/w above about 1.6 (N = 4: F(3, ∞) at 95 %) says one run's error is "
-    "too small for the spread between beds.";
+    "batch-means errors (one run's error). Without a bed effect s²/w² follows F(N − 1, ∞): s/w above 1.61 (N = 4) "
+    "or 1.42 (N = 8) says, at 95 %, that one run's error is too small for the spread between beds.";
 
 Table replicates_table(const std::vector<PointResult>& points, TableFormat format) {
   const bool csv = format == TableFormat::kCsv;
