@@ -7,6 +7,10 @@
 #include <csignal>
 #include <filesystem>
 
+#if defined(__SANITIZE_ADDRESS__)
+#include <sanitizer/lsan_interface.h>
+#endif
+
 #include "io/hdf5_file.hpp"
 #include "terra/bed_file.hpp"
 #include "terra/soil_bed.hpp"
@@ -142,6 +146,11 @@ TEST_CASE("a bed saved to HDF5 loads back exactly, key and hash included", "[ter
 // that loads back exactly. HDF5 writes its metadata when the file closes, so a save that
 // ignored a failed close sealed and cached a truncated bed (found by the chaos checks).
 TEST_CASE("a bed saved on a full disk fails, never leaving a sealed bed that cannot be read", "[terra][bed]") {
+#if defined(__SANITIZE_ADDRESS__)
+  // after a failed close the process leaves libhdf5's memory to the OS (hdf5_file.cpp
+  // says why), so what HDF5 allocates for this test's files is not a leak of ours
+  __lsan_disable();
+#endif
   const terra::BedParams bp = rough_bed();
   const terra::SoilBed bed = terra::tile_and_carve(shared_block(), bp, small_block().material, 1);
   const std::string key_text = terra::bed_key_text(small_block(), bp);
@@ -181,6 +190,9 @@ TEST_CASE("a bed saved on a full disk fails, never leaving a sealed bed that can
     }
   }
   std::signal(SIGXFSZ, previous);
+#if defined(__SANITIZE_ADDRESS__)
+  __lsan_enable();
+#endif
   CHECK(failed > 0);  // the limits below the bed's size did bite
   CHECK(saved > 0);   // and those above it did not
 }
