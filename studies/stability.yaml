@@ -31,10 +31,11 @@ beds:
   # ten times the paper's cohesion: clumps and bridges
   cohesive_pour: {layers: 60, kc_factor: 10, steps: 40000}
 
-# Not a case of the small suite, a finding (results/stability.md): a 1 kg bar pushed at 30 N
-# into two layers of 3 mm grains with restitution damping 0.3, at three steps (0.2, 0.1 and
-# 0.05 of the grains' Rayleigh time): at the largest the dashpots put energy in.
-dashpots: {force: 30, restitution: 0.3, dt: [2.0e-5, 1.0e-5, 5.0e-6]}
+# Restitution dashpots too stiff for the step (results/stability.md; three of these are
+# tests/stability/test_hard_dashpots.cpp): a 1 kg bar pushed at 30 N into two layers of
+# 3 mm grains with restitution damping 0.3, at five steps (0.2 to 0.025 of the grains'
+# Rayleigh time), with the dashpot guard off (.inf) and at its default bound (2).
+dashpots: {force: 30, restitution: 0.3, dt: [2.0e-5, 1.0e-5, 7.0e-6, 5.0e-6, 2.5e-6], max_dashpot_rate: [.inf, 2.0]}
 
 # The wheel cases: scenes as campaign reads them (campaign/scene/scene_file.hpp) on beds of
 # the paper's 4-8 mm grains, its MER wheel at full resolution and its step; drop_gap

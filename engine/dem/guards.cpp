@@ -1,7 +1,10 @@
 #include "dem/guards.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+
+#include "dem/contact_view.hpp"
 
 namespace dem {
 
@@ -11,6 +14,7 @@ const char* check_name(Check c) {
     case Check::kNonFinite: return "non-finite value";
     case Check::kExcessiveOverlap: return "excessive overlap";
     case Check::kLeftDomain: return "particle left the domain";
+    case Check::kDashpotOvershoot: return "dashpots too stiff for the time step";
   }
   return "unknown";
 }
@@ -30,6 +34,19 @@ StepStatus failure(Check c, const State& st, int particle) {
   return s;
 }
 
+// A contact's failure: the particle, its partner (-1 - wall for a wall), the value and bound.
+StepStatus contact_failure(Check c, const State& st, int particle, int other, double value, double limit) {
+  StepStatus s = failure(c, st, particle);
+  s.other = other;
+  s.value = value;
+  s.limit = limit;
+  return s;
+}
+
+std::string partner_name(int other) {
+  return other >= 0 ? "particle " + std::to_string(other) : "wall " + std::to_string(-1 - other);
+}
+
 void describe(StepStatus& s, const std::string& detail) {
   std::ostringstream os;
   os << check_name(s.failed) << " at step " << s.step << " (t = " << s.time << " s): particle "
@@ -41,10 +58,84 @@ void describe(StepStatus& s, const std::string& detail) {
 
 bool finite(const Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
 
+// 1/m + R^2/I of a solid sphere, the largest lever a tangential force has on it
+constexpr double kTangentialMobility = 3.5;
+
+// gamma_t of a touching contact at overlap d (eqs. 1 and 3, restitution form)
+double tangential_gamma(const law::Coefficients<Lanes>& c, double m_eff, double r_eff, double d) {
+  const double p = std::sqrt(r_eff * d);
+  double gamma_n = 0.0, gamma_t = 0.0;
+  law::dashpots<Lanes, true>(c, m_eff, p, c.kn * p, c.kt * p, gamma_n, gamma_t);
+  return gamma_t;
+}
+
+// Calls visit(i, j, gamma_t) for every touching listed pair (j = -1 - w for wall w): the
+// contacts the force loop evaluates, with its overlap, R* and m*. Sliding contacts, whose
+// tangential dashpot is off, are counted too: their sliding may end within the step.
+template <class Visit>
+void for_each_touching(const Scene& sc, const State& st, const NeighborSearch& nb, Visit&& visit) {
+  const ContactView cv(sc, st, nb.wrap);
+  const bool periodic = sc.effects.any_periodic();
+  for (const PairList* list : {&nb.sphere_pairs, &nb.member_pairs}) {
+    for (int r = 0; r < list->rows(); ++r) {
+      const int i = list->row_particle[r];
+      const law::Side<Lanes> si = cv.contact_side(i);
+      for (int k = list->offsets[r]; k < list->offsets[r + 1]; ++k) {
+        const int j = list->partner[k];
+        const law::V3<double> shift = periodic ? lanes(cv.image_shift[list->image[k]]) : law::V3<double>{0, 0, 0};
+        const law::PairGeometry<Lanes> g = law::pair_geometry<Lanes, true>(si, cv.contact_side(j), shift);
+        if (!g.touching) continue;
+        const double d = g.rsum - std::sqrt(law::squared_norm(g.dx));
+        const double r_eff = sc.radius[i] * sc.radius[j] / g.rsum;
+        visit(i, j, tangential_gamma(cv.coefficients(sc.material[i], sc.material[j]), 1.0 / g.inv_mass_sum, r_eff, d));
+      }
+    }
+  }
+  for (std::size_t w = 0; w < sc.walls.size(); ++w) {
+    const Vec3& point = st.walls[w].point;
+    const Vec3& normal = sc.walls[w].normal;
+    for (int i = 0; i < sc.sphere_count; ++i) {
+      if (held(st.motion[i])) continue;  // walls leave held spheres alone (forces.cpp)
+      const double d = sc.radius[i] - (st.position[i] - point).dot(normal);
+      if (!(d > 0.0)) continue;
+      visit(i, -1 - static_cast<int>(w),
+            tangential_gamma(cv.coefficients(sc.material[i], sc.walls[w].material), 1.0 / st.contact_inv_mass[i],
+                             sc.radius[i], d));
+    }
+  }
+}
+
 }  // namespace
 
+DashpotRate worst_dashpot_rate(const Scene& sc, const State& st, const NeighborSearch& nb, std::vector<double>& load,
+                               double below) {
+  load.assign(st.position.size(), 0.0);
+  const double dt = sc.numerics.dt;
+  // what a tangential force moves: nothing of a held sphere (an asleep one keeps its mass
+  // in m* but is not integrated), 3.5 / m of a free one
+  const auto share = [&](int p, double gamma_t) {
+    return held(st.motion[p]) ? 0.0 : kTangentialMobility * gamma_t * st.contact_inv_mass[p] * dt;
+  };
+  double most = 0.0;
+  for_each_touching(sc, st, nb, [&](int i, int j, double gamma_t) {
+    most = std::max(most, load[i] += share(i, gamma_t));
+    if (j >= 0) most = std::max(most, load[j] += share(j, gamma_t));
+  });
+  DashpotRate worst;
+  if (2.0 * most <= below) {  // no pair's sum can pass it
+    worst.rate = 2.0 * most;
+    return worst;
+  }
+  for_each_touching(sc, st, nb, [&](int i, int j, double) {
+    const double other = j >= 0 ? load[j] : 0.0;
+    if (load[i] + other <= worst.rate) return;
+    worst = other > load[i] ? DashpotRate{load[i] + other, j, i} : DashpotRate{load[i] + other, i, j};
+  });
+  return worst;
+}
+
 StepStatus check_step(const Scene& sc, const State& st, const DriftSummary& drift,
-                      const ContactSummary& contacts) {
+                      const ContactSummary& contacts, const DashpotRate& dashpots) {
   // non-finite: the drift checksum carries any NaN or infinity in positions or spins
   if (!std::isfinite(drift.checksum)) {
     for (int i = 0; i < sc.sphere_count; ++i) {
@@ -69,15 +160,23 @@ StepStatus check_step(const Scene& sc, const State& st, const DriftSummary& drif
   }
   // overlap beyond the bound
   if (contacts.worst_overlap_ratio > sc.numerics.max_overlap_fraction) {
-    StepStatus s = failure(Check::kExcessiveOverlap, st, contacts.worst_i);
-    s.other = contacts.worst_j;
-    s.value = contacts.worst_overlap_ratio;
-    s.limit = sc.numerics.max_overlap_fraction;
+    StepStatus s = contact_failure(Check::kExcessiveOverlap, st, contacts.worst_i, contacts.worst_j,
+                                   contacts.worst_overlap_ratio, sc.numerics.max_overlap_fraction);
     std::ostringstream os;
-    os << "overlap with " << (s.other >= 0 ? "particle " + std::to_string(s.other)
-                                           : "wall " + std::to_string(-1 - s.other))
-       << " is " << s.value << " of the smaller radius, above the bound " << s.limit
-       << " (Numerics::max_overlap_fraction); the time step may be too large for the speeds";
+    os << "overlap with " << partner_name(s.other) << " is " << s.value << " of the smaller radius, above the bound "
+       << s.limit << " (Numerics::max_overlap_fraction); the time step may be too large for the speeds";
+    describe(s, os.str());
+    return s;
+  }
+  if (dashpots.rate > sc.numerics.max_dashpot_rate) {
+    StepStatus s = contact_failure(Check::kDashpotOvershoot, st, dashpots.i, dashpots.j, dashpots.rate,
+                                   sc.numerics.max_dashpot_rate);
+    std::ostringstream os;
+    os << "the tangential dashpots of its contact with " << partner_name(s.other) << " damp at dt * rate = " << s.value
+       << " per step at most, above the bound " << s.limit
+       << " (Numerics::max_dashpot_rate): the explicit dashpots may be unstable there and put energy in; "
+          "this check passes in this state below a time step of "
+       << sc.numerics.dt * s.limit / s.value << " s (less where the load grows)";
     describe(s, os.str());
     return s;
   }

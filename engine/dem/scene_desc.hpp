@@ -144,6 +144,9 @@ struct Numerics {
   double skin = 0.0;                    // Verlet skin, m; 0 = half the largest free radius
   double max_rayleigh_fraction = 0.5;   // refuse dt above this fraction of T_R
   double max_overlap_fraction = 0.5;    // guard: overlap / smaller radius
+  // guard, restitution damping only: dt times the rate at which a contact's tangential
+  // dashpots damp it (dem/guards.hpp, DashpotRate); above 2 the explicit dashpot is unstable
+  double max_dashpot_rate = 2.0;
   int check_every = 1;                  // run the stability guards every n steps
   // A free sphere that leaves the domain stops the run (the default: it usually means
   // a blow-up), or, when set, is retired: frozen where it is, like a frozen sphere (free

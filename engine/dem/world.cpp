@@ -125,10 +125,13 @@ StepStatus World::step() {
   // 7. guards
   StepStatus status;
   if (state_.step % scene_.numerics.check_every == 0) {
-    status = check_step(scene_, state_, drift, contacts_);
+    DashpotRate dashpots;
+    if (scene_.effects.restitution_damping)
+      dashpots = worst_dashpot_rate(scene_, state_, neighbors_, dashpot_load_, scene_.numerics.max_dashpot_rate);
+    status = check_step(scene_, state_, drift, contacts_, dashpots);
     if (status.failed == Check::kLeftDomain && scene_.numerics.retire_escaped &&
         retire_escaped_spheres() > 0)
-      status = check_step(scene_, state_, drift, contacts_);  // the other checks still apply
+      status = check_step(scene_, state_, drift, contacts_, dashpots);  // the other checks still apply
   }
   lap(times_.guards);
   return status;

@@ -83,6 +83,7 @@ class World {
   NeighborSearch neighbors_;
   ForceWorkspace work_;
   ContactSummary contacts_;
+  std::vector<double> dashpot_load_;  // scratch of the dashpot guard (restitution damping)
   Controller controller_;
   std::unique_ptr<EnergyLedger> ledger_;  // null unless Numerics::energy_ledger
   int threads_ = 1;

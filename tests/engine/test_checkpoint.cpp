@@ -17,9 +17,11 @@ namespace {
 // fixed one, and two spheres thrown out of the top, one retired before the
 // checkpoint and one after.
 dem::SceneDesc busy_scene() {
-  dem::ContactLaw law;  // Table 2 soil: kc > 0, mu_r > 0, but dissipative enough to settle
+  // Table 2 soil: kc > 0, mu_r > 0, but dissipative enough to settle (at 0.3 the dashpots
+  // of its smaller grains would pass the dashpot guard's bound at this step)
+  dem::ContactLaw law;
   law.damping = dem::DampingModel::kRestitution;
-  law.restitution = 0.3;
+  law.restitution = 0.6;
   dem::SceneDesc d = fixtures::soil_scene(law, 2e-5);
   d.gravity = Vec3(0, 0, -9.81);
   d.domain = {Vec3(0, -0.03, 0), Vec3(0.048, 0.03, 0.1)};

@@ -154,3 +154,69 @@ TEST_CASE("a sphere retired while touching a frozen or retired sphere stays fini
   CHECK(world.state().velocity[witness].x() < 0.0);
   CHECK(world.state().velocity[witness].y() > 0.0);
 }
+
+namespace {
+
+// gamma_t of the restitution form (eqs. 1 and 3): c(e) sqrt(m* kt sqrt(R* d))
+double restitution_gamma_t(const dem::ContactLaw& law, double m_eff, double r_eff, double d) {
+  return dem::restitution_damping_coefficient(law.restitution) * std::sqrt(m_eff * law.kt * std::sqrt(r_eff * d));
+}
+
+}  // namespace
+
+TEST_CASE("the dashpot guard's bound, summed by hand, and the stop it makes", "[engine][guards]") {
+  dem::ContactLaw law;
+  law.damping = dem::DampingModel::kRestitution;
+  law.restitution = 0.3;
+  dem::SceneDesc d = fixtures::soil_scene(law, 1e-6);
+  const double r = 2e-3;
+  // 0: free, touching 1 (frozen, 0.1 mm), 2 (free, 0.05 mm) and the floor (0.05 mm), which 2
+  // touches too
+  d.spheres.push_back({Vec3(0, 0, 0), Vec3::Zero(), Vec3::Zero(), r, 0, false});
+  d.spheres.push_back({Vec3(2 * r - 1e-4, 0, 0), Vec3::Zero(), Vec3::Zero(), r, 0, true});
+  d.spheres.push_back({Vec3(-(2 * r - 5e-5), 0, 0), Vec3::Zero(), Vec3::Zero(), r, 0, false});
+  d.walls.push_back({"floor", Vec3(0, 0, -(r - 5e-5)), Vec3::UnitZ(), 0, Vec3::Zero(), std::nullopt});
+  dem::World world(d, 1);
+  // the State's order is the scene's own (frozen spheres apart): find each by its source
+  int a = -1, frozen = -1, b = -1;
+  for (int k = 0; k < world.scene().sphere_count; ++k)
+    (world.scene().source_index[k] == 0 ? a : world.scene().source_index[k] == 1 ? frozen : b) = k;
+  const double m = 2300.0 * 4.0 / 3.0 * M_PI * r * r * r;
+  const double g_frozen = restitution_gamma_t(law, m, r / 2, 1e-4), g_wall = restitution_gamma_t(law, m, r, 5e-5),
+               g_free = restitution_gamma_t(law, m / 2, r / 2, 5e-5);
+  const double share = 3.5 * 1e-6 / m;  // 1/m + R^2/I of a solid sphere, times dt
+  const double load_0 = share * (g_frozen + g_wall + g_free), load_2 = share * (g_free + g_wall);
+  std::vector<double> load;
+
+  // the worst contact is 0-2, where both spheres move: the frozen one and the wall add nothing
+  dem::DashpotRate rate = dem::worst_dashpot_rate(world.scene(), world.state(), world.neighbors(), load);
+  CHECK(rate.rate == Approx(load_0 + load_2).epsilon(1e-12));
+  CHECK(rate.i == a);  // the more loaded side first
+  CHECK(rate.j == b);
+  CHECK(load[frozen] == 0.0);
+
+  // asleep, sphere 2 keeps its mass in m* but moves nothing
+  world.state().motion[b] = dem::Motion::kAsleep;
+  rate = dem::worst_dashpot_rate(world.scene(), world.state(), world.neighbors(), load);
+  CHECK(rate.rate == Approx(load_0).epsilon(1e-12));
+  CHECK(rate.i == a);
+  CHECK(load[b] == 0.0);
+
+  // with a bound below that, the next step stops, naming both and the rate
+  dem::SceneDesc strict = d;
+  strict.numerics.max_dashpot_rate = 0.5 * (load_0 + load_2);
+  dem::World stopped(strict, 1);
+  const dem::StepStatus s = stopped.step();
+  CHECK(s.failed == dem::Check::kDashpotOvershoot);
+  CHECK(s.particle == a);
+  CHECK(s.other == b);
+  CHECK(s.value == Approx(load_0 + load_2).epsilon(1e-3));  // after one step of 1e-6 s
+  CHECK_THAT(s.message, Contains("step 1") && Contains("particle " + std::to_string(a)) &&
+                            Contains("particle " + std::to_string(b)) &&
+                            Contains("Numerics::max_dashpot_rate"));
+  // the paper's damping form never runs the check
+  d.set_pair_law(0, 0, dem::ContactLaw{});
+  d.numerics.max_dashpot_rate = 0.0;
+  dem::World paper_form(d, 1);
+  CHECK(paper_form.step().ok());
+}

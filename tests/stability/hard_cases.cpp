@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "../engine/pour.hpp"
+#include "dem/guards.hpp"
 #include "terra/checkpoint_file.hpp"
 #include "terra/paper_material.hpp"
 #include "terra/settle.hpp"
@@ -36,6 +37,7 @@ struct Watch {
     out.worst_overlap = std::max(out.worst_overlap, world.last_contacts().worst_overlap_ratio);
     if (!s.ok()) {
       out.failure = s.message;
+      out.stopped_by = s.failed;
       return false;
     }
     const dem::EnergyReport e = *world.energy();
@@ -87,7 +89,7 @@ dem::ContactLaw paper_soil_law() { return terra::paper_soil_soil_law(); }
 
 void Outcome::judge() {
   const auto fail = [this](const std::string& what) { violations.push_back(what); };
-  if (!ran) fail("a guard stopped it: " + failure);
+  if (!ran && !refused()) fail("a guard stopped it: " + failure);
   if (!(worst_overlap < overlap_guard)) fail("overlap " + fmt(worst_overlap) + " of the radius reached the guard " + fmt(overlap_guard));
   if (!(worst_residual <= tolerance))
     fail("the ledger's residual " + fmt(worst_residual) + " J exceeds its tolerance " + fmt(tolerance) + " J");
@@ -327,13 +329,16 @@ Outcome cohesive_pour(const CohesivePour& c) {
 
 Outcome pushed_bar(const PushedBar& push) {
   Outcome out;
+  out.refusal_allowed = dem::Check::kDashpotOvershoot;
   out.name = "1 kg bar pushed at " + fmt(push.force) + " N into 3 mm grains, restitution " + fmt(push.restitution) +
-             ", dt " + fmt(push.dt) + " s";
+             ", dt " + fmt(push.dt) + " s, dashpot guard " +
+             (std::isinf(push.max_dashpot_rate) ? std::string("off") : "at " + fmt(push.max_dashpot_rate));
   dem::ContactLaw law = paper_soil_law();
   law.damping = dem::DampingModel::kRestitution;
   law.restitution = push.restitution;
   dem::SceneDesc d = paper_scene(law, push.dt);
   d.gravity = Vec3(0, 0, -9.81);
+  d.numerics.max_dashpot_rate = push.max_dashpot_rate;
   const double r_floor = 0.003, r = 0.00295, lift = std::sqrt(18.0) * 1e-3;  // a grain's rise into a square hollow
   for (int i = 0; i < 12; ++i)
     for (int j = 0; j < 4; ++j)
@@ -360,13 +365,20 @@ Outcome pushed_bar(const PushedBar& push) {
   Watch watch{out};
   const auto settle = static_cast<std::int64_t>(0.3 / push.dt), pushed = static_cast<std::int64_t>(0.016 / push.dt);
   bool ok = true;
-  for (std::int64_t s = 0; s < settle && ok; ++s) ok = watch.step(world);
+  std::vector<double> load;
+  double worst_rate = 0.0;
+  const auto step = [&] {
+    const bool stepped = watch.step(world);
+    worst_rate = std::max(worst_rate, dem::worst_dashpot_rate(world.scene(), world.state(), world.neighbors(), load).rate);
+    return stepped;
+  };
+  for (std::int64_t s = 0; s < settle && ok; ++s) ok = step();
   const double force = push.force;
   world.set_controller([force](const dem::Scene&, dem::State& st) { st.bodies[0].external_force = Vec3(0, 0, -force); });
-  for (std::int64_t s = 0; s < pushed && ok; ++s) ok = watch.step(world);
+  for (std::int64_t s = 0; s < pushed && ok; ++s) ok = step();
   const dem::EnergyReport e = *world.energy();
   out.figures = {{"damping_normal_J", e.account.normal_damping}, {"damping_tangential_J", e.account.tangential_damping},
-                 {"work_bodies_J", e.account.body_work}};
+                 {"work_bodies_J", e.account.body_work}, {"worst_dashpot_rate", worst_rate}};
   const ContactScale contacts{law.kn, law.kt, 0.5 * r, 0.5 * sphere_mass(d.materials[0].density, r), r};
   finish(out, world, contacts, watch.most_springs, /*conservative=*/false);
   if (e.account.tangential_damping < 0.0 || e.account.normal_damping < 0.0) out.violations.push_back("a dashpot put energy in");
@@ -451,7 +463,7 @@ std::string markdown_header() {
 
 std::string markdown_row(const Outcome& o) {
   std::ostringstream os;
-  os << "| " << o.name << " | " << (o.passed() ? "pass" : "**FAIL**: ");
+  os << "| " << o.name << " | " << (!o.passed() ? "**FAIL**: " : o.refused() ? "refused: " + o.failure : "pass");
   for (const std::string& v : o.violations) os << v << "; ";
   os << " | " << o.steps << " | " << fmt(o.worst_overlap) << " / " << fmt(o.overlap_guard) << " | "
      << fmt(o.worst_residual) << " / " << fmt(o.tolerance) << " | " << (o.conservative ? fmt(o.energy_gain) : "open")

@@ -34,6 +34,10 @@ struct Outcome {
   std::string name;
   bool ran = false;         // every step passed the engine's guards
   std::string failure;      // the failed guard's message, or what else went wrong
+  dem::Check stopped_by = dem::Check::kNone;  // the guard that stopped it
+  // a case that asks too much of the engine: a stop by this guard is its right answer
+  // (the engine said so), provided the checks held until then
+  dem::Check refusal_allowed = dem::Check::kNone;
   std::int64_t steps = 0;
   double worst_overlap = 0.0, overlap_guard = 0.0;  // overlap / radius, and the case's bound
   double worst_residual = 0.0, tolerance = 0.0;      // |ledger residual| (J) and its bound
@@ -44,7 +48,8 @@ struct Outcome {
   std::vector<std::string> violations;                  // checks that failed, said plainly
   double cpu_seconds = 0.0;
 
-  bool passed() const { return ran && violations.empty(); }
+  bool refused() const { return !ran && stopped_by != dem::Check::kNone && stopped_by == refusal_allowed; }
+  bool passed() const { return (ran || refused()) && violations.empty(); }
   // applies the common checks to the fields above (call once they are filled)
   void judge();
 };
@@ -121,10 +126,13 @@ Outcome output_invariance(const terra::SoilBed& bed, const terra::WheelSpec& whe
 
 // 7. A 1 kg bar pushed with `force` newtons into two layers of 3 mm grains on a frozen floor
 // (restitution `restitution`, the step `dt`): the grains it pinches against the floor and
-// each other. Not in the small suite: at 0.2 of the Rayleigh step the explicit restitution
-// dashpots overshoot and put energy in (results/stability.md).
+// each other. At 0.2 of the Rayleigh step the explicit restitution dashpots are unstable
+// there and put energy in unless the dashpot guard (dem/guards.hpp) stops the run: it
+// passes by running through with every dashpot dissipating, or by that guard's refusal
+// before any dashpot put energy in (results/stability.md).
 struct PushedBar {
   double force = 30.0, restitution = 0.3, dt = 2e-5;
+  double max_dashpot_rate = 2.0;  // the guard's bound (Numerics::max_dashpot_rate)
 };
 Outcome pushed_bar(const PushedBar& push);
 

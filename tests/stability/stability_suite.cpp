@@ -83,15 +83,18 @@ void beds(const YamlNode& n, Section& out) {
 }
 
 void dashpots(const YamlNode& n, Section& out) {
-  n.check_keys({"force", "restitution", "dt"});
+  n.check_keys({"force", "restitution", "dt", "max_dashpot_rate"});
   stability::PushedBar base;
   base.force = n.optional<double>("force", base.force);
   base.restitution = n.optional<double>("restitution", base.restitution);
-  for (const double dt : n.required<std::vector<double>>("dt")) {
-    stability::PushedBar push = base;
-    push.dt = dt;
-    out.add([&] { return stability::pushed_bar(push); });
-  }
+  const auto rates = n.optional<std::vector<double>>("max_dashpot_rate", {base.max_dashpot_rate});
+  for (const double rate : rates)
+    for (const double dt : n.required<std::vector<double>>("dt")) {
+      stability::PushedBar push = base;
+      push.dt = dt;
+      push.max_dashpot_rate = rate;
+      out.add([&] { return stability::pushed_bar(push); });
+    }
 }
 
 // A wheel case: a scene (campaign/scene/scene_file.hpp) and the suite's own drop_gap.
