@@ -18,6 +18,11 @@ if(WHEELSOIL_SANITIZE)
   target_compile_options(wheelsoil_options INTERFACE
     -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(wheelsoil_options INTERFACE -fsanitize=address,undefined)
+  # GCC 12 under ASan reports -Wmaybe-uninitialized inside libstdc++'s std::regex
+  # (a false positive the optimised build does not see); keep -Werror for the rest.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(wheelsoil_options INTERFACE -Wno-maybe-uninitialized)
+  endif()
 endif()
 
 if(WHEELSOIL_FUZZ)
