@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <optional>
 #include <set>
@@ -39,8 +40,13 @@ matrix:
   product: {bed.amplitude: [0, 6.5 mm], drive.slip: [0.05, 0.3]}
 )";
 
+// A study file of this test case's own: ctest runs test cases side by side, and one
+// writing another's file between its writes and reads made this file's tests flaky.
 std::string with(const std::string& text, const std::string& extra) {
-  return test_cli::write_file("reps.yaml", text + extra);
+  const std::string test = Catch::getResultCapture().getCurrentTestName();
+  const std::string folder = "reps_" + std::to_string(std::hash<std::string>{}(test));
+  fs::create_directories(tmp(folder));
+  return test_cli::write_file(folder + "/reps.yaml", text + extra);
 }
 
 }  // namespace
