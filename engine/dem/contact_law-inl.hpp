@@ -226,6 +226,20 @@ DEM_KERNEL PairGeometry<L> pair_geometry(const Side<L>& i, const Side<L>& j, con
   return g;
 }
 
+// R* = ri rj / rsum and m* = 1 / (1/mi + 1/mj) of a pair, from a single division
+template <class L>
+struct Effective {
+  typename L::V radius, mass;
+};
+
+template <class L>
+DEM_KERNEL Effective<L> effective_radius_and_mass(const typename L::V& ri, const typename L::V& rj,
+                                                  const PairGeometry<L>& g) {
+  using V = typename L::V;
+  const V inv_both = L::splat(1.0) / (g.rsum * g.inv_mass_sum);
+  return {ri * rj * g.inv_mass_sum * inv_both, g.rsum * inv_both};
+}
+
 template <class L, bool kCohesion, bool kRolling, bool kRestitution, class Probe = NoProbe>
 DEM_KERNEL PairResult<L> evaluate_pair(const Side<L>& i, const Side<L>& j, const PairGeometry<L>& g,
                                        const Coefficients<L>& c, const V3<typename L::V>& shear_before,
@@ -234,15 +248,13 @@ DEM_KERNEL PairResult<L> evaluate_pair(const Side<L>& i, const Side<L>& j, const
   PairResult<L> out;
   out.touching = g.touching;
   const V3<V>& dx = g.dx;
-  const V rsum = g.rsum, inv_mass_sum = g.inv_mass_sum;
+  const V rsum = g.rsum;
   const V r = L::sqrt(squared_norm(dx));
   const V inv_r = L::splat(1.0) / r;
   const V3<V> n = dx * inv_r;
   const V d = rsum - r;
-  // R* = ri rj / rsum and m* = 1 / (1/mi + 1/mj) from a single division
-  const V inv_both = L::splat(1.0) / (rsum * inv_mass_sum);
-  const V r_eff = i.radius * j.radius * inv_mass_sum * inv_both;
-  const V m_eff = rsum * inv_both;
+  const Effective<L> eff = effective_radius_and_mass<L>(i.radius, j.radius, g);
+  const V r_eff = eff.radius, m_eff = eff.mass;
   const V lever_i = i.radius - L::splat(0.5) * d, lever_j = j.radius - L::splat(0.5) * d;
   probe.geometry(n, lever_i, lever_j);
   V3<V> shear = shear_before;

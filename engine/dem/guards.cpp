@@ -86,21 +86,20 @@ void for_each_touching(const Scene& sc, const State& st, const NeighborSearch& n
         const law::PairGeometry<Lanes> g = law::pair_geometry<Lanes, true>(si, cv.contact_side(j), shift);
         if (!g.touching) continue;
         const double d = g.rsum - std::sqrt(law::squared_norm(g.dx));
-        const double r_eff = sc.radius[i] * sc.radius[j] / g.rsum;
-        visit(i, j, tangential_gamma(cv.coefficients(sc.material[i], sc.material[j]), 1.0 / g.inv_mass_sum, r_eff, d));
+        const law::Effective<Lanes> eff = law::effective_radius_and_mass<Lanes>(sc.radius[i], sc.radius[j], g);
+        visit(i, j, tangential_gamma(cv.coefficients(sc.material[i], sc.material[j]), eff.mass, eff.radius, d));
       }
     }
   }
   for (std::size_t w = 0; w < sc.walls.size(); ++w) {
-    const Vec3& point = st.walls[w].point;
-    const Vec3& normal = sc.walls[w].normal;
+    const law::V3<double> point = lanes(st.walls[w].point), normal = lanes(sc.walls[w].normal);
     for (int i = 0; i < sc.sphere_count; ++i) {
       if (held(st.motion[i])) continue;  // walls leave held spheres alone (forces.cpp)
-      const double d = sc.radius[i] - (st.position[i] - point).dot(normal);
-      if (!(d > 0.0)) continue;
+      const law::WallGeometry<Lanes> g = law::wall_geometry<Lanes>(cv.contact_side(i), point, normal);
+      if (!g.touching) continue;
       visit(i, -1 - static_cast<int>(w),
             tangential_gamma(cv.coefficients(sc.material[i], sc.walls[w].material), 1.0 / st.contact_inv_mass[i],
-                             sc.radius[i], d));
+                             sc.radius[i], g.d));
     }
   }
 }
