@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -42,8 +43,11 @@ Run run(const terra::WheelTestOutputs& out) {
   return {terra::run_wheel_test(bed, wheel, params(), 1, out), out};
 }
 
+// Under a name of this test case's own: ctest runs the two resume tests side by side,
+// and each would remove and rewrite the other's files while it read them.
 const Run& uninterrupted() {
-  static const Run r = run(outputs("straight"));
+  const std::string test = Catch::getResultCapture().getCurrentTestName();
+  static const Run r = run(outputs("straight_" + std::to_string(std::hash<std::string>{}(test))));
   return r;
 }
 
