@@ -12,20 +12,20 @@ namespace dem {
 
 namespace {
 
-// Builds CSR rows in parallel; each thread owns a contiguous block of rows, so
-// the result is the same for any thread count. fill(row, out) appends partners.
+// Builds CSR rows in parallel, in chunks of rows taken by whichever thread is free (a
+// settling bed's rows differ in cost by its height) and joined in row order, so the
+// result is the same for any thread count. fill(row, out) appends partners.
 template <class Fill>
 void build_rows(int rows, int threads, PairList& list, Fill&& fill) {
-  std::vector<std::vector<int>> partners(threads);
+  constexpr int kChunkRows = 512;
+  const int chunks = (rows + kChunkRows - 1) / kChunkRows;
+  std::vector<std::vector<int>> partners(chunks);
   std::vector<int> counts(rows, 0);
-#pragma omp parallel num_threads(threads)
-  {
-    const int t = omp_get_thread_num();
-    const int nt = omp_get_num_threads();
-    const int begin = static_cast<int>(static_cast<std::int64_t>(rows) * t / nt);
-    const int end = static_cast<int>(static_cast<std::int64_t>(rows) * (t + 1) / nt);
-    std::vector<int>& out = partners[t];
-    for (int r = begin; r < end; ++r) {
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+  for (int c = 0; c < chunks; ++c) {
+    std::vector<int>& out = partners[c];
+    const int end = std::min(rows, (c + 1) * kChunkRows);
+    for (int r = c * kChunkRows; r < end; ++r) {
       const size_t before = out.size();
       fill(r, out);
       std::sort(out.begin() + static_cast<std::ptrdiff_t>(before), out.end());
@@ -60,15 +60,18 @@ void insert_held_rows(std::vector<std::vector<std::pair<int, int>>>& found, Pair
 }
 
 // The histories of the fresh list's pairs: an old pair's where it is in both lists (rows
-// and partners ascending), zero for a new one.
-std::vector<Vec3> carry_history(const PairList& old, const std::vector<Vec3>& old_history, const PairList& fresh) {
+// and partners ascending), zero for a new one. Rows are independent, so they are shared
+// among threads with no effect on the result.
+std::vector<Vec3> carry_history(const PairList& old, const std::vector<Vec3>& old_history, const PairList& fresh,
+                                int threads) {
   std::vector<Vec3> history(fresh.partner.size(), Vec3::Zero());
-  int ro = 0;
+  const auto old_begin = old.row_particle.begin(), old_end = old.row_particle.end();
+#pragma omp parallel for num_threads(threads) schedule(static)
   for (int rn = 0; rn < fresh.rows(); ++rn) {
     const int particle = fresh.row_particle[rn];
-    while (ro < old.rows() && old.row_particle[ro] < particle) ++ro;
-    if (ro >= old.rows()) break;
-    if (old.row_particle[ro] != particle) continue;
+    const auto found = std::lower_bound(old_begin, old_end, particle);
+    if (found == old_end || *found != particle) continue;
+    const int ro = static_cast<int>(found - old_begin);
     int ko = old.offsets[ro];
     const int ko_end = old.offsets[ro + 1];
     for (int kn = fresh.offsets[rn]; kn < fresh.offsets[rn + 1] && ko < ko_end; ++kn) {
@@ -79,10 +82,11 @@ std::vector<Vec3> carry_history(const PairList& old, const std::vector<Vec3>& ol
   return history;
 }
 
-// Records each pair's periodic image at the build.
-void assign_images(PairList& list, const State& state, const PeriodicWrap& wrap) {
+// Records each pair's periodic image at the build (rows shared among threads, as above).
+void assign_images(PairList& list, const State& state, const PeriodicWrap& wrap, int threads) {
   list.image.assign(list.partner.size(), 13);  // 13: no shift
   if (!(wrap.periodic[0] || wrap.periodic[1] || wrap.periodic[2])) return;
+#pragma omp parallel for num_threads(threads) schedule(static)
   for (int r = 0; r < list.rows(); ++r) {
     const Vec3& xi = state.position[list.row_particle[r]];
     for (int k = list.offsets[r]; k < list.offsets[r + 1]; ++k)
@@ -245,10 +249,8 @@ void NeighborSearch::bin_spheres(const Scene& scene, const State& state) {
   }
 }
 
-template <class Visit>
-void NeighborSearch::for_each_sphere_near(const Vec3& p, Visit&& visit) const {
+NeighborSearch::Stencil NeighborSearch::stencil_near(const Vec3& p) const {
   const auto c = cell_coords(p);
-  // the stencil along each axis, without repeats when a periodic axis has < 3 cells
   std::array<std::array<int, 3>, 3> axis_cells{};
   std::array<int, 3> axis_count{};
   for (int a = 0; a < 3; ++a) {
@@ -269,16 +271,41 @@ void NeighborSearch::for_each_sphere_near(const Vec3& p, Visit&& visit) const {
     }
     axis_count[a] = count;
   }
-  const int* __restrict start = cell_start_.data();
-  const Binned* __restrict items = binned_.data();
+  Stencil s;
   for (int iz = 0; iz < axis_count[2]; ++iz)
     for (int iy = 0; iy < axis_count[1]; ++iy) {
       const int row = (axis_cells[2][iz] * dims_[1] + axis_cells[1][iy]) * dims_[0];
       for (int ix = 0; ix < axis_count[0]; ++ix) {
         const int cell = row + axis_cells[0][ix];
-        for (int k = start[cell]; k < start[cell + 1]; ++k) visit(items[k]);
+        const int begin = cell_start_[cell], end = cell_start_[cell + 1];
+        // neighbours along x are neighbours in binned_: one range, one loop exit fewer
+        if (s.count > 0 && s.cells[s.count - 1][1] == begin) {
+          s.cells[s.count - 1][1] = end;
+        } else {
+          s.cells[s.count++] = {begin, end};
+        }
+        s.items += end - begin;
       }
     }
+  return s;
+}
+
+// Every candidate is written and the count advanced by hit's verdict, without a branch:
+// most candidates of a stencil are rejected, in no order a branch predictor could learn.
+template <class Hit>
+void NeighborSearch::append_near(const Vec3& p, std::vector<int>& out, Hit&& hit) const {
+  const Stencil s = stencil_near(p);
+  const std::size_t before = out.size();
+  out.resize(before + static_cast<std::size_t>(s.items));
+  int* __restrict found = out.data() + before;
+  const Binned* __restrict items = binned_.data();
+  int hits = 0;
+  for (int c = 0; c < s.count; ++c)
+    for (int k = s.cells[c][0]; k < s.cells[c][1]; ++k) {
+      found[hits] = items[k].index;
+      hits += hit(items[k]) ? 1 : 0;
+    }
+  out.resize(before + static_cast<std::size_t>(hits));
 }
 
 void NeighborSearch::build(const Scene& scene, State& state, int threads) {
@@ -310,19 +337,18 @@ void NeighborSearch::build(const Scene& scene, State& state, int threads) {
     const double ri_skin = radius[i] + skin;
     std::vector<std::pair<int, int>>& held = held_rows[omp_get_thread_num()];
     // captures by value: loads through a captured reference could alias out's storage
-    for_each_sphere_near(xi, [=, &out, &held, &w = wrap](const Binned& b) {
-      if (b.index > i) {
-        const double reach = ri_skin + b.radius;
-        if (w.distance_sq(xi, b.position) < reach * reach) out.push_back(b.index);
-      } else if (b.index < i && b.held) {
+    append_near(xi, out, [=, &held, &w = wrap](const Binned& b) {
+      if (b.held && b.index < i) {
         const double reach = (b.radius + skin) + radius[i];
         if (w.distance_sq(b.position, xi) < reach * reach) held.emplace_back(b.index, i);
       }
+      const double reach = ri_skin + b.radius;
+      return (b.index > i) & (w.distance_sq(xi, b.position) < reach * reach);
     });
   });
   insert_held_rows(held_rows, spheres);
-  state.history.sphere_pairs = carry_history(sphere_pairs, state.history.sphere_pairs, spheres);
-  assign_images(spheres, state, wrap);
+  state.history.sphere_pairs = carry_history(sphere_pairs, state.history.sphere_pairs, spheres, threads);
+  assign_images(spheres, state, wrap, threads);
   spheres.index_pairs();
   sphere_pairs = std::move(spheres);
 
@@ -341,14 +367,14 @@ void NeighborSearch::build(const Scene& scene, State& state, int threads) {
     for (int a = 0; a < 3; ++a)
       if (!wrap.periodic[a] && (xm[a] < sphere_lo_[a] - cutoff_cell_ || xm[a] > sphere_hi_[a] + cutoff_cell_)) return;
     const double rm_skin = radius[m] + skin;
-    for_each_sphere_near(xm, [=, &out, &w = wrap](const Binned& b) {
+    append_near(xm, out, [=, &w = wrap](const Binned& b) {
       const double reach = rm_skin + b.radius;
-      if (w.distance_sq(xm, b.position) < reach * reach) out.push_back(b.index);
+      return w.distance_sq(xm, b.position) < reach * reach;
     });
   });
   drop_empty_rows(member_list);
-  state.history.member_pairs = carry_history(member_pairs, state.history.member_pairs, member_list);
-  assign_images(member_list, state, wrap);
+  state.history.member_pairs = carry_history(member_pairs, state.history.member_pairs, member_list, threads);
+  assign_images(member_list, state, wrap, threads);
   member_list.index_pairs();
   member_pairs = std::move(member_list);
   collect_active_members(scene);

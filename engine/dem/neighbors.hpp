@@ -53,13 +53,23 @@ struct PeriodicWrap {
     if (v > half || v < -half) v -= length * std::floor(v * inv_length + 0.5);
     return v;
   }
+  // wrap_component's value up to the sign of a zero (so the same square), its one shift
+  // taken without a branch: the neighbour search's candidates cross the box's edge in
+  // no order a branch predictor could learn.
+  static inline double wrap_for_square(double v, double length, double inv_length) {
+    const double half = 0.5 * length;
+    v -= v > half ? length : 0.0;
+    v += v < -half ? length : 0.0;  // never both: v - length > -half when v > half
+    if (v > half || v < -half) v -= length * std::floor(v * inv_length + 0.5);
+    return v;
+  }
   // Squared shortest-image distance, in scalars: writing single components of an
   // Eigen vector then reading it whole stalls on store forwarding in a hot loop.
   inline double distance_sq(const Vec3& a, const Vec3& b) const {
     double dx = a.x() - b.x(), dy = a.y() - b.y(), dz = a.z() - b.z();
-    if (periodic[0]) dx = wrap_component(dx, length[0], inv_length[0]);
-    if (periodic[1]) dy = wrap_component(dy, length[1], inv_length[1]);
-    if (periodic[2]) dz = wrap_component(dz, length[2], inv_length[2]);
+    if (periodic[0]) dx = wrap_for_square(dx, length[0], inv_length[0]);
+    if (periodic[1]) dy = wrap_for_square(dy, length[1], inv_length[1]);
+    if (periodic[2]) dz = wrap_for_square(dz, length[2], inv_length[2]);
     return dx * dx + dy * dy + dz * dz;
   }
   inline void minimum_image(Vec3& dx) const {
@@ -137,8 +147,18 @@ class NeighborSearch {
   void collect_active_members(const Scene& scene);  // from the member rows
   void bin_spheres(const Scene& scene, const State& state);
   std::array<int, 3> cell_coords(const Vec3& p) const;
-  template <class Visit>
-  void for_each_sphere_near(const Vec3& p, Visit&& visit) const;
+  // The cells of the 3 x 3 x 3 stencil around a point, as ranges of binned_ (without
+  // repeats when a periodic axis has fewer than 3 cells), and how many spheres they hold.
+  struct Stencil {
+    std::array<std::array<int, 2>, 27> cells{};
+    int count = 0;
+    int items = 0;
+  };
+  Stencil stencil_near(const Vec3& p) const;
+  // Appends to `out` the index of every sphere of the stencil around p for which
+  // hit(const Binned&) is true, in cell order.
+  template <class Hit>
+  void append_near(const Vec3& p, std::vector<int>& out, Hit&& hit) const;
 };
 
 }  // namespace dem

@@ -1,7 +1,10 @@
 // Neighbour search: periodic images, history across rebuilds, members near soil.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <utility>
+#include <vector>
 
 #include "dem/world.hpp"
 #include "scene_fixtures.hpp"
@@ -159,4 +162,67 @@ TEST_CASE("the sphere list holds every pair within reach once, and none of two h
     if (!dem::held(st.motion[i]) || paired[i]) active.push_back(i);
   CHECK(nb.active_spheres == active);
   CHECK(active.size() < static_cast<size_t>(n));
+}
+
+TEST_CASE("a rebuild gives the same lists and carried histories at any thread count", "[engine][neighbors]") {
+  // more rows than one chunk of the parallel build (512) in both lists' worth of work,
+  // periodic in x and y, a third of the spheres held, a clump lying on them, histories
+  // from 300 steps of moving grains
+  dem::SceneDesc d = fixtures::soil_scene(fixtures::elastic_law(0.5), 1e-6);
+  const double spacing = 2.4e-3;
+  d.domain = {Vec3(0, 0, -0.02), Vec3(15 * spacing, 15 * spacing, 0.06)};
+  d.periodic = {true, true, false};
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> jitter(-0.2e-3, 0.2e-3), size(0.9e-3, 1.2e-3), speed(-0.2, 0.2);
+  std::bernoulli_distribution held(0.3);
+  for (int i = 0; i < 15; ++i)
+    for (int j = 0; j < 15; ++j)
+      for (int k = 0; k < 14; ++k)
+        d.spheres.push_back({Vec3((i + 0.5) * spacing + jitter(rng), (j + 0.5) * spacing + jitter(rng),
+                                  (k + 0.5) * spacing + jitter(rng)),
+                             Vec3(speed(rng), speed(rng), speed(rng)), Vec3::Zero(), size(rng), 0, held(rng)});
+  d.bodies.push_back(fixtures::clump_row(12, Vec3(0.004, 0.02, 14 * spacing + 0.8e-3), 2.5e-3, 1.2e-3, 0.01,
+                                         Vec3(1e-7, 1e-7, 1e-7)));
+  d.bodies.back().gravity = false;
+  dem::World world(d, 1);
+  for (int s = 0; s < 300; ++s) {
+    const dem::StepStatus status = world.step();
+    INFO(status.message);
+    REQUIRE(status.ok());
+  }
+  REQUIRE(world.neighbors().builds > 1);
+  const auto touching = [](const std::vector<Vec3>& history) {
+    return std::count_if(history.begin(), history.end(), [](const Vec3& h) { return h.squaredNorm() > 0.0; });
+  };
+  REQUIRE(touching(world.state().history.sphere_pairs) > 100);
+
+  // every sphere moved by the same small random shift, so pairs come and go at the rebuild
+  dem::State moved = world.state();
+  std::uniform_real_distribution<double> nudge(-0.4e-3, 0.4e-3);
+  for (int i = 0; i < world.scene().sphere_count; ++i) moved.position[i] += Vec3(nudge(rng), nudge(rng), nudge(rng));
+  const auto rebuilt = [&](int threads) {
+    std::pair<dem::NeighborSearch, dem::State> out{world.neighbors(), moved};
+    out.first.build(world.scene(), out.second, threads);
+    return out;
+  };
+  const auto [ref, ref_state] = rebuilt(1);
+  REQUIRE(ref.sphere_pairs.rows() > 2 * 512);
+  REQUIRE(ref.member_pairs.rows() > 0);
+  const auto kept = touching(ref_state.history.sphere_pairs);
+  CHECK(kept > 0);
+  CHECK(kept < touching(world.state().history.sphere_pairs) + 50);
+  for (const int threads : {2, 3, 5}) {
+    INFO(threads << " threads");
+    const auto [nb, st] = rebuilt(threads);
+    for (const auto& [a, b] : {std::pair{&nb.sphere_pairs, &ref.sphere_pairs}, {&nb.member_pairs, &ref.member_pairs}}) {
+      CHECK(a->row_particle == b->row_particle);
+      CHECK(a->offsets == b->offsets);
+      CHECK(a->partner == b->partner);
+      CHECK(a->image == b->image);
+    }
+    CHECK(st.history.sphere_pairs == ref_state.history.sphere_pairs);
+    CHECK(st.history.member_pairs == ref_state.history.member_pairs);
+    CHECK(nb.active_spheres == ref.active_spheres);
+    CHECK(st.position == ref_state.position);
+  }
 }
