@@ -415,6 +415,10 @@ def check_full_disk(c, a):
     shutil.copy(os.path.join(ref, "campaign.db"), db)
     full = Campaign(a)
     full.study = variant_study(c, os.path.join(d, "other.yaml"), "full_disk_")
+    # a checkpoint at every sample: the smoke run ends in well under a second, so a wall-time
+    # interval like the kills' would write one only on a slow machine, and the largest size
+    # would then hold every file
+    full.checkpoint_interval = 1e-6
     tables = ["studies", "runs", "study_runs", "run_params", "metrics", "series_samples", "beds"]
     before = dump(db, tables)
     # each size fills up at another file: the bed, the coordinator's scene, the outcome, a checkpoint
