@@ -42,21 +42,10 @@ struct PeriodicWrap {
   std::array<Vec3, 27> image_shift{};  // code (sx+1) + 3 (sy+1) + 9 (sz+1) -> -s * length
 
   // Shortest image of one component. Wrapped positions are less than a box apart, so
-  // one conditional shift usually does; rounding (slow without SSE4.1) is the fallback.
+  // one shift usually does, taken without a branch: the neighbour search's candidates
+  // cross the box's edge in no order a branch predictor could learn. Rounding (slow
+  // without SSE4.1) is the fallback.
   static inline double wrap_component(double v, double length, double inv_length) {
-    const double half = 0.5 * length;
-    if (v > half) {
-      v -= length;
-    } else if (v < -half) {
-      v += length;
-    }
-    if (v > half || v < -half) v -= length * std::floor(v * inv_length + 0.5);
-    return v;
-  }
-  // wrap_component's value up to the sign of a zero (so the same square), its one shift
-  // taken without a branch: the neighbour search's candidates cross the box's edge in
-  // no order a branch predictor could learn.
-  static inline double wrap_for_square(double v, double length, double inv_length) {
     const double half = 0.5 * length;
     v -= v > half ? length : 0.0;
     v += v < -half ? length : 0.0;  // never both: v - length > -half when v > half
@@ -67,14 +56,10 @@ struct PeriodicWrap {
   // Eigen vector then reading it whole stalls on store forwarding in a hot loop.
   inline double distance_sq(const Vec3& a, const Vec3& b) const {
     double dx = a.x() - b.x(), dy = a.y() - b.y(), dz = a.z() - b.z();
-    if (periodic[0]) dx = wrap_for_square(dx, length[0], inv_length[0]);
-    if (periodic[1]) dy = wrap_for_square(dy, length[1], inv_length[1]);
-    if (periodic[2]) dz = wrap_for_square(dz, length[2], inv_length[2]);
+    if (periodic[0]) dx = wrap_component(dx, length[0], inv_length[0]);
+    if (periodic[1]) dy = wrap_component(dy, length[1], inv_length[1]);
+    if (periodic[2]) dz = wrap_component(dz, length[2], inv_length[2]);
     return dx * dx + dy * dy + dz * dz;
-  }
-  inline void minimum_image(Vec3& dx) const {
-    for (int a = 0; a < 3; ++a)
-      if (periodic[a]) dx[a] = wrap_component(dx[a], length[a], inv_length[a]);
   }
   // The image code that turns x_i - x_j into its shortest periodic image.
   std::uint8_t image_code(const Vec3& dx) const {
