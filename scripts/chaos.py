@@ -415,9 +415,8 @@ def check_full_disk(c, a):
     shutil.copy(os.path.join(ref, "campaign.db"), db)
     full = Campaign(a)
     full.study = variant_study(c, os.path.join(d, "other.yaml"), "full_disk_")
-    # a checkpoint at every sample: the smoke run ends in well under a second, so a wall-time
-    # interval like the kills' would write one only on a slow machine, and the largest size
-    # would then hold every file
+    # a checkpoint at every sample, whatever the machine's speed: without one the largest
+    # size holds every file
     full.checkpoint_interval = 1e-6
     tables = ["studies", "runs", "study_runs", "run_params", "metrics", "series_samples", "beds"]
     before = dump(db, tables)
@@ -518,7 +517,9 @@ def main():
     p.add_argument("--kills", type=int, default=20)
     p.add_argument("--seed", type=int, default=None, help="the moments' seed (default: from the clock; printed)")
     p.add_argument("-j", "--jobs", type=int, default=2)
-    p.add_argument("--checkpoint-interval", type=float, default=0.2, help="wall seconds (campaign run's option)")
+    p.add_argument("--checkpoint-interval", type=float, default=0.02,
+                   help="wall seconds (campaign run's option); well under a smoke run (0.2 s on a fast machine), "
+                        "so that the kill inside a checkpoint's write finds one being written")
     p.add_argument("--timeout", type=float, default=20, help="stopped: campaign run --timeout")
     p.add_argument("--tmpfs", default="8k,44k,60k,100k,300k",
                    help="full-disk: the tmpfs sizes, one campaign each (the defaults fill up at the smoke bed, "
