@@ -262,7 +262,8 @@ class SlurmExecutor final : public Executor {
 
   void check_beds(const std::map<std::string, QueuedTask>& queue) {
     for (auto it = beds_.begin(); it != beds_.end();) {
-      const auto& [job, key] = *it;
+      const std::string& job = it->first;  // not a structured binding: clang 14 (the fuzz
+      const std::string& key = it->second;  // preset) cannot capture one in a lambda (C++20)
       if (queue.count(job)) {
         ++it;
         continue;
