@@ -1,5 +1,6 @@
 #include "terra/bed_file.hpp"
 
+#include <array>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
@@ -21,6 +22,36 @@ constexpr std::string_view kSealKind = "bed";
 LoadedBed read_bed(const std::string& path, const std::string& sealed_key);
 
 std::string exact(double v) { return exact_text(v); }
+
+// A two-resolution bed's layers (a one-resolution bed's file has none of these)
+constexpr std::array<std::string_view, 5> kLayerFractions{"interface_height", "top_solid_fraction",
+                                                          "base_solid_fraction", "interface_solid_fraction",
+                                                          "deepest_top_grain"};
+std::array<double*, 5> layer_fractions(LayerFigures& f) {
+  return {&f.interface_height, &f.top_solid_fraction, &f.base_solid_fraction, &f.interface_solid_fraction,
+          &f.deepest_top_grain};
+}
+
+void write_layers(dem::io::Hdf5File& file, const SoilBed& bed) {
+  LayerFigures f = bed.figures.layers;
+  file.write_attribute("/", "fine_layer", bed.params.fine_layer);
+  file.write_attribute("/", "carved_fine_layer", bed.figures.fine_layer);
+  for (std::size_t k = 0; k < kLayerFractions.size(); ++k)
+    file.write_attribute("/", kLayerFractions[k], *layer_fractions(f)[k]);
+  file.write_attribute("/", "top_grains", static_cast<std::int64_t>(f.top_grains));
+  file.write_attribute("/", "base_grains", static_cast<std::int64_t>(f.base_grains));
+  file.write_attribute("/", "sunk_top_grains", static_cast<std::int64_t>(f.sunk_top_grains));
+}
+
+void read_layers(const dem::io::Hdf5File& file, SoilBed& bed) {
+  LayerFigures& f = bed.figures.layers;
+  bed.figures.fine_layer = file.read_attribute<double>("/", "carved_fine_layer");
+  for (std::size_t k = 0; k < kLayerFractions.size(); ++k)
+    *layer_fractions(f)[k] = file.read_attribute<double>("/", kLayerFractions[k]);
+  f.top_grains = static_cast<int>(file.read_attribute<std::int64_t>("/", "top_grains"));
+  f.base_grains = static_cast<int>(file.read_attribute<std::int64_t>("/", "base_grains"));
+  f.sunk_top_grains = static_cast<int>(file.read_attribute<std::int64_t>("/", "sunk_top_grains"));
+}
 
 void settle_fields(std::ostringstream& os, const std::string& stage, const SettleCriterion& c) {
   os << stage << ".energy_fraction=" << exact(c.energy_fraction) << "\n"
@@ -63,6 +94,9 @@ std::string bed_key_text(const BlockParams& b, const BedParams& bed) {
      << "\nbed.profile.wavenumber=" << exact(bed.profile.wavenumber)
      << "\nbed.profile.phase=" << exact(bed.profile.phase)
      << "\nbed.frozen_thickness=" << exact(bed.frozen_thickness) << "\n";
+  if (b.base.enabled() || bed.fine_layer > 0)  // one resolution keeps the keys it had
+    os << "block.base.scale=" << exact(b.base.scale) << "\nblock.base.top_height=" << exact(b.base.top_height)
+       << "\nbed.fine_layer=" << exact(bed.fine_layer) << "\n";
   return os.str();
 }
 
@@ -124,6 +158,7 @@ void save_bed(const std::string& path, const SoilBed& bed, const std::string& ke
     file.write_attribute("/", "solid_fraction", f.solid_fraction);
     file.write_attribute("/", "coordination", f.coordination);
     file.write_attribute("/", "build_seconds", f.build_seconds);
+    if (f.layers.enabled()) write_layers(file, bed);
     file.close();
   }
   dem::io::seal_file(out.temp_path(), kSealKind, key_hash(key_text));
@@ -181,6 +216,8 @@ LoadedBed read_bed(const std::string& path, const std::string& sealed_key) {
   f.solid_fraction = file.read_attribute<double>("/", "solid_fraction");
   f.coordination = file.read_attribute<double>("/", "coordination");
   f.build_seconds = file.read_attribute<double>("/", "build_seconds");
+  p.fine_layer = file.has_attribute("/", "fine_layer") ? file.read_attribute<double>("/", "fine_layer") : 0.0;
+  if (p.fine_layer > 0) read_layers(file, bed);
   out.key_text = file.read_attribute<std::string>("/", "key_text");
   out.key = file.read_attribute<std::string>("/", "bed_key");
   const std::string stored = file.read_attribute<std::string>("/", "content_hash");

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -60,10 +61,136 @@ void check_stage(const SettleReport& r, const std::string& stage) {
   if (!r.status.ok()) throw std::runtime_error("soil block, " + stage + ": " + r.status.message);
 }
 
+// Volume of a sphere (centre z = c, radius r) between the planes z = a and z = b.
+double slab_volume(double c, double r, double a, double b) {
+  const double lo = std::max(a - c, -r), hi = std::min(b - c, r);
+  if (hi <= lo) return 0.0;
+  const auto cap = [r](double t) { return M_PI * (r * r * t - t * t * t / 3.0); };
+  return cap(hi) - cap(lo);
+}
+
+// A two-resolution block's layers: which sphere is a base grain (in `in_base`), their
+// solid fractions, the interface and whether top grains sank into the base.
+LayerFigures measure_layers(const std::vector<dem::SphereDesc>& spheres, const std::vector<std::uint8_t>& in_base,
+                            double side, double top_max_diameter, double& fill_height) {
+  LayerFigures f;
+  const double area = side * side;
+  double base_volume = 0.0, top_volume = 0.0, base_top = 0.0, top_top = 0.0, base_max_d = 0.0;
+  for (std::size_t i = 0; i < spheres.size(); ++i) {
+    const dem::SphereDesc& s = spheres[i];
+    (in_base[i] ? base_volume : top_volume) += sphere_volume(s.radius);
+    (in_base[i] ? f.base_grains : f.top_grains) += 1;
+    (in_base[i] ? base_top : top_top) = std::max(in_base[i] ? base_top : top_top, s.position.z());
+    if (in_base[i]) base_max_d = std::max(base_max_d, 2.0 * s.radius);
+  }
+  const auto solid_fraction = [&](double a, double b) {
+    double v = 0.0;
+    for (const auto& s : spheres) v += slab_volume(s.position.z(), s.radius, a, b);
+    return v / (area * (b - a));
+  };
+  f.base_solid_fraction = solid_fraction(0.25 * base_top, 0.75 * base_top);
+  f.interface_height = base_volume / (area * f.base_solid_fraction);
+  const double zi = f.interface_height;
+  f.top_solid_fraction = solid_fraction(zi + 0.25 * (top_top - zi), zi + 0.75 * (top_top - zi));
+  f.interface_solid_fraction = 1.0;
+  f.deepest_top_grain = -std::numeric_limits<double>::infinity();
+  for (double a = zi - base_max_d; a < zi + base_max_d; a += top_max_diameter)
+    f.interface_solid_fraction = std::min(f.interface_solid_fraction, solid_fraction(a, a + top_max_diameter));
+  // sunk: a top grain found under a base grain (that grain's bottom above its centre,
+  // and its centre within a base radius across, periodic in x and y)
+  const auto across = [side](double d) { return d - side * std::round(d / side); };
+  for (std::size_t i = 0; i < spheres.size(); ++i) {
+    if (in_base[i]) continue;
+    const dem::Vec3& x = spheres[i].position;
+    f.deepest_top_grain = std::max(f.deepest_top_grain, zi - x.z());
+    for (std::size_t j = 0; j < spheres.size(); ++j) {
+      if (!in_base[j]) continue;
+      const dem::Vec3& b = spheres[j].position;
+      const double r = spheres[j].radius, dx = across(b.x() - x.x()), dy = across(b.y() - x.y());
+      if (b.z() - r > x.z() && dx * dx + dy * dy < r * r) {
+        ++f.sunk_top_grains;
+        break;
+      }
+    }
+  }
+  fill_height = zi + top_volume / (area * f.top_solid_fraction);
+  return f;
+}
+
+// The spheres a lattice pour of diameters min_d..max_d needs for `height` of settled
+// soil at a loose solid fraction of 0.6, their lowest layer at floor_z.
+dem::SceneDesc pour_scene(const BlockParams& p, double min_d, double max_d, double height, double floor_z,
+                          std::uint64_t seed) {
+  LatticePourParams pour;
+  pour.side_x = pour.side_y = p.side;
+  pour.min_diameter = min_d;
+  pour.max_diameter = max_d;
+  pour.floor_z = floor_z;
+  pour.seed = seed;
+  pour.dt = p.dt;
+  pour.material = p.material;
+  pour.law = p.law;
+  const double wanted = height * (1.0 + p.overfill);
+  pour.particles = static_cast<int>(std::ceil(0.6 * p.side * p.side * wanted / mean_sphere_volume(min_d, max_d)));
+  return lattice_pour(pour);
+}
+
+// A world's spheres are in its own (spatial) order: a per-sphere tag follows them.
+void follow_order(const dem::World& world, std::vector<std::uint8_t>& tag) {
+  if (tag.empty()) return;
+  std::vector<std::uint8_t> out(tag.size());
+  for (int i = 0; i < world.scene().sphere_count; ++i) out[i] = tag[world.scene().source_index[i]];
+  tag = std::move(out);
+}
+
+// The first stage's scene: the lattice pour, or for two resolutions the settled base
+// with the block's own grains poured on it (in_base tags the base's spheres).
+dem::SceneDesc first_pour(const BlockParams& p, int threads, SoilBlock& block, std::vector<std::uint8_t>& in_base,
+                          const std::function<void(const std::string&)>& say) {
+  if (!p.base.enabled()) return pour_scene(p, p.min_diameter, p.max_diameter, p.height, 0.0, p.seed);
+  const double k = p.base.scale;
+  dem::World base(pour_scene(p, k * p.min_diameter, k * p.max_diameter, p.height - p.base.top_height, 0.0, p.seed),
+                  threads);
+  std::ostringstream what;
+  what << "pouring a base of " << base.scene().sphere_count << " spheres " << k << " times the size";
+  say(what.str());
+  block.base_pour = settle(base, p.pour_settle);
+  check_stage(block.base_pour, "base pour");
+  say("base poured: " + block.base_pour.describe());
+  std::vector<dem::SphereDesc> spheres = spheres_of(base);
+  double top = 0.0;
+  for (const auto& s : spheres) top = std::max(top, s.position.z() + s.radius);
+  // another stream of the seed for the top grains
+  const dem::SceneDesc grains =
+      pour_scene(p, p.min_diameter, p.max_diameter, p.base.top_height, top, p.seed ^ 0x9e3779b97f4a7c15ULL);
+  in_base.assign(spheres.size(), 1);
+  in_base.resize(spheres.size() + grains.spheres.size(), 0);
+  spheres.insert(spheres.end(), grains.spheres.begin(), grains.spheres.end());
+  return stage_scene(p, std::move(spheres), -1.0);
+}
+
 }  // namespace
 
 double required_block_height(const BedParams& bed, double max_diameter) {
   return bed.depth + 2.0 * std::abs(bed.profile.amplitude) + 2.0 * max_diameter;
+}
+
+double required_top_height(const BedParams& bed, double max_diameter) {
+  return bed.fine_layer + 2.0 * std::abs(bed.profile.amplitude) + max_diameter;
+}
+
+std::string describe_layers(const SoilBed& bed) {
+  const LayerFigures& f = bed.figures.layers;
+  const double rho = bed.material.density;
+  std::ostringstream os;
+  os.precision(4);
+  os << f.top_grains << " top grains on " << f.base_grains << " base grains; solid fraction (bulk density, kg/m^3) top "
+     << f.top_solid_fraction << " (" << rho * f.top_solid_fraction << "), base " << f.base_solid_fraction << " ("
+     << rho * f.base_solid_fraction << "), lowest slice at the interface " << f.interface_solid_fraction << "; "
+     << f.sunk_top_grains << " top grains under a base grain, the deepest " << f.deepest_top_grain
+     << " m below the interface; top grains " << bed.figures.fine_layer
+     << " m deep under the troughs (asked " << bed.params.fine_layer << " m)";
+  return os.str();
 }
 
 SoilBlock build_block(const BlockParams& p, int threads, const Progress& progress) {
@@ -71,22 +198,17 @@ SoilBlock build_block(const BlockParams& p, int threads, const Progress& progres
   auto say = [&](const std::string& s) {
     if (progress) progress(s);
   };
-  // 1. pour enough grains for a loose solid fraction of 0.6 to reach the height
-  LatticePourParams pour;
-  pour.side_x = pour.side_y = p.side;
-  pour.min_diameter = p.min_diameter;
-  pour.max_diameter = p.max_diameter;
-  pour.seed = p.seed;
-  pour.dt = p.dt;
-  pour.material = p.material;
-  pour.law = p.law;
-  const double wanted = p.height * (1.0 + p.overfill);
-  pour.particles = static_cast<int>(
-      std::ceil(0.6 * p.side * p.side * wanted / mean_sphere_volume(p.min_diameter, p.max_diameter)));
+  if (p.base.enabled() && !(p.base.top_height > 0 && p.base.top_height < p.height))
+    throw std::runtime_error("soil block: a coarse base needs 0 < top_height (" + std::to_string(p.base.top_height) +
+                             " m) < height (" + std::to_string(p.height) + " m)");
   SoilBlock block;
   block.side = p.side;
-  dem::World pouring(lattice_pour(pour), threads);
-  say("pouring " + std::to_string(pour.particles) + " spheres");
+  // 1. pour enough grains for a loose solid fraction of 0.6 to reach the height (on a
+  // settled coarse base, for two resolutions)
+  std::vector<std::uint8_t> in_base;  // empty for one resolution
+  dem::World pouring(first_pour(p, threads, block, in_base, say), threads);
+  follow_order(pouring, in_base);
+  say("pouring " + std::to_string(pouring.scene().sphere_count) + " spheres");
   block.pour = settle(pouring, p.pour_settle);
   check_stage(block.pour, "pour");
   say("poured: " + block.pour.describe());
@@ -96,6 +218,7 @@ SoilBlock build_block(const BlockParams& p, int threads, const Progress& progres
   double top = 0.0;
   for (const auto& s : spheres) top = std::max(top, s.position.z() + s.radius);
   dem::World pressing(stage_scene(p, spheres, top + 0.25 * p.min_diameter), threads);
+  follow_order(pressing, in_base);
   block.compress = settle(pressing, p.compress_settle);
   check_stage(block.compress, "compression");
   block.lid_pressure = pressing.state().walls[1].filtered_force / (p.side * p.side);
@@ -103,6 +226,7 @@ SoilBlock build_block(const BlockParams& p, int threads, const Progress& progres
 
   // ... remove the lid and let it relax
   dem::World relaxing(stage_scene(p, spheres_of(pressing), -1.0), threads);
+  follow_order(relaxing, in_base);
   block.relax = settle(relaxing, p.relax_settle);
   check_stage(block.relax, "relaxation");
   say("relaxed: " + block.relax.describe());
@@ -110,20 +234,28 @@ SoilBlock build_block(const BlockParams& p, int threads, const Progress& progres
   // the block, wrapped into [0, side) across, at rest
   block.spheres = spheres_of(relaxing);
   double volume = 0.0, z_max = 0.0;
-  for (auto& s : block.spheres) {
+  for (std::size_t i = 0; i < block.spheres.size(); ++i) {
+    dem::SphereDesc& s = block.spheres[i];
     for (int a = 0; a < 2; ++a) s.position[a] -= p.side * std::floor(s.position[a] / p.side);
     s.velocity.setZero();
     s.spin.setZero();
     volume += sphere_volume(s.radius);
     z_max = std::max(z_max, s.position.z());
+    if (in_base.empty() || !in_base[i]) block.top_max_diameter = std::max(block.top_max_diameter, 2.0 * s.radius);
   }
-  // solid fraction from the middle of the block, away from floor and surface
-  const double lo = 0.25 * z_max, hi = 0.75 * z_max;
-  double middle = 0.0;
-  for (const auto& s : block.spheres)
-    if (s.position.z() >= lo && s.position.z() < hi) middle += sphere_volume(s.radius);
-  block.solid_fraction = middle / (p.side * p.side * (hi - lo));
-  block.fill_height = volume / (p.side * p.side * block.solid_fraction);
+  if (p.base.enabled()) {
+    block.layers = measure_layers(block.spheres, in_base, p.side, block.top_max_diameter, block.fill_height);
+    block.solid_fraction = block.layers.top_solid_fraction;
+    say("layers: the interface " + std::to_string(block.layers.interface_height) + " m above the floor");
+  } else {
+    // solid fraction from the middle of the block, away from floor and surface
+    const double lo = 0.25 * z_max, hi = 0.75 * z_max;
+    double middle = 0.0;
+    for (const auto& s : block.spheres)
+      if (s.position.z() >= lo && s.position.z() < hi) middle += sphere_volume(s.radius);
+    block.solid_fraction = middle / (p.side * p.side * (hi - lo));
+    block.fill_height = volume / (p.side * p.side * block.solid_fraction);
+  }
   block.wall_seconds = omp_get_wtime() - start;
   return block;
 }
@@ -133,7 +265,9 @@ SoilBed tile_and_carve(const SoilBlock& block, const BedParams& bp, const dem::M
   const double start = omp_get_wtime();
   double max_d = 0.0;
   for (const auto& s : block.spheres) max_d = std::max(max_d, 2.0 * s.radius);
-  const double needed = required_block_height(bp, max_d);
+  // the surface's grains: the block's own (for two resolutions, not the base's)
+  const double top_d = block.layers.enabled() ? block.top_max_diameter : max_d;
+  const double needed = required_block_height(bp, top_d);
   if (block.fill_height < needed) {
     std::ostringstream os;
     os << "the soil block is " << block.fill_height << " m high but the bed needs " << needed
@@ -147,7 +281,19 @@ SoilBed tile_and_carve(const SoilBlock& block, const BedParams& bp, const dem::M
   const double thick = bp.frozen_thickness > 0 ? bp.frozen_thickness : max_d;
   const double A = std::abs(bp.profile.amplitude);
   // the block's filled surface one grain above the profile's crests
-  const double shift_z = A + max_d - block.fill_height;
+  const double shift_z = A + top_d - block.fill_height;
+  if (bp.fine_layer > 0 || block.layers.enabled()) {
+    // two resolutions: the top grains reach fine_layer below the profile's troughs
+    bed.figures.layers = block.layers;
+    bed.figures.fine_layer = -A - (block.layers.interface_height + shift_z);
+    if (!block.layers.enabled() || bed.figures.fine_layer < bp.fine_layer) {
+      std::ostringstream os;
+      os << "the soil block's top grains reach " << (block.layers.enabled() ? bed.figures.fine_layer : 0.0)
+         << " m below the profile's troughs but the bed needs bed.fine_layer = " << bp.fine_layer
+         << " m; raise CoarseBase::top_height or overfill";
+      throw std::runtime_error(os.str());
+    }
+  }
   const int nx = static_cast<int>(std::ceil(bp.length / block.side));
   const int ny = static_cast<int>(std::ceil(bp.width / block.side));
   for (int ix = 0; ix < nx; ++ix)
