@@ -9,10 +9,23 @@
 
 namespace campaign {
 
+namespace {
+
+// Spheres of diameters uniform in [a, b] in a packed layer of the bed `thickness` deep.
+double spheres_in_layer(const SceneFile& s, double a, double b, double thickness) {
+  const double d3 = b > a ? (b * b * b * b - a * a * a * a) / (4 * (b - a)) : a * a * a;
+  return 0.57 * s.bed.width * s.bed.length * thickness / (M_PI / 6 * d3);
+}
+
+}  // namespace
+
 double estimated_spheres(const SceneFile& s) {
   const double a = s.block.min_diameter, b = s.block.max_diameter;
-  const double d3 = b > a ? (b * b * b * b - a * a * a * a) / (4 * (b - a)) : a * a * a;
-  return 0.57 * s.bed.width * s.bed.length * s.bed.depth / (M_PI / 6 * d3);
+  if (!s.block.base.enabled()) return spheres_in_layer(s, a, b, s.bed.depth);
+  // two resolutions: the fine layer reaches fine_layer below the troughs, so on average
+  // fine_layer + amplitude below the surface
+  const double fine = std::min(s.bed.depth, s.bed.fine_layer + s.bed.profile.amplitude), k = s.block.base.scale;
+  return spheres_in_layer(s, a, b, fine) + spheres_in_layer(s, k * a, k * b, s.bed.depth - fine);
 }
 
 double scheduled_time(const SceneFile& s) { return s.drive.rest_time + s.drive.ramp_time + s.drive.hold_time; }

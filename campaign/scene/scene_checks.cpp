@@ -87,6 +87,21 @@ void check_wheel(const SceneFile& s, const SceneKeys& k) {
   k.range("wheel.member_scale", s.wheel.member_scale, kMinMemberScale, 10.0, "(times the paper's member size)");
 }
 
+// Two resolutions: a base of coarser grains, deep enough for its frozen bottom and a
+// free grain above it, under a fine layer that stays inside the bed.
+void check_layers(const SceneFile& s, const SceneKeys& k) {
+  const double scale = s.block.base.scale, coarse = scale * s.block.max_diameter;
+  k.range("bed.coarse_scale", scale, 1.0, 4.0, "(times the fine grains' size)", true);
+  const double frozen = s.bed.frozen_thickness > 0 ? s.bed.frozen_thickness : coarse;
+  const double base = s.bed.depth - 2 * s.bed.profile.amplitude - s.bed.fine_layer;
+  k.require(base >= frozen + coarse, "bed.fine_layer",
+            fmt::format("{:g} m leaves {:g} m of base under the troughs: not one coarse grain of {:g} m above "
+                        "its frozen bottom of {:g} m (bed.depth {:g} m); drop the coarse base or thin the layer",
+                        s.bed.fine_layer, base, coarse, frozen, s.bed.depth));
+  k.require(s.block.side >= 2 * coarse, "bed.block_side",
+            fmt::format("{:g} m is less than 2 coarse grains of {:g} m", s.block.side, coarse));
+}
+
 void check_bed(const SceneFile& s, const SceneKeys& k) {
   const double d_min = s.block.min_diameter, d_max = s.block.max_diameter;
   k.range("bed.min_diameter", d_min, 0.0, 0.1, "m", true);
@@ -125,6 +140,7 @@ void check_bed(const SceneFile& s, const SceneKeys& k) {
                           p.period(), d_max));
   }
   k.range("bed.shear_modulus_scale", s.shear_modulus_scale, 0.0, 100.0, "", true);
+  if (s.bed.fine_layer > 0) check_layers(s, k);
 }
 
 void check_schedule(const SceneFile& s, const SceneKeys& k) {

@@ -22,9 +22,10 @@ using D = Dimension;
 // the keys of each section: check_keys and study overrides (is_scene_key) use the same lists
 constexpr std::array<std::string_view, 6> kSections{"experiment", "wheel", "bed", "drive", "sleep", "outputs"};
 constexpr std::array<std::string_view, 3> kWheelKeys{"type", "mass", "member_scale"};
-constexpr std::array<std::string_view, 12> kBedKeys{"width", "length", "depth", "amplitude", "wavenumber",
-                                                    "phase", "min_diameter", "max_diameter", "grain_scale",
-                                                    "shear_modulus_scale", "seed", "block_side"};
+constexpr std::array<std::string_view, 14> kBedKeys{"width",        "length",       "depth",       "amplitude",
+                                                    "wavenumber",   "phase",        "min_diameter", "max_diameter",
+                                                    "grain_scale",  "shear_modulus_scale", "seed",  "block_side",
+                                                    "fine_layer",   "coarse_scale"};
 constexpr std::array<std::string_view, 21> kDriveKeys{
     "forward_speed", "slip", "spin", "rest", "ramp", "hold", "window", "periods", "lead_in",
     "min_periods", "dt", "dt_fraction", "target_pull_error", "target_torque_error", "early_stop_check",
@@ -90,6 +91,22 @@ void read_wheel(const YamlNode& wheel, SceneFile& s) {
   positive(wheel, "member_scale", s.wheel.member_scale);
 }
 
+// Two resolutions: bed.fine_layer of the bed's grains below the profile's troughs, on a
+// base of grains bed.coarse_scale times their size (2 unless given).
+void read_layers(const YamlNode& bed, SceneFile& s) {
+  s.bed.fine_layer = quantity_or(bed, "fine_layer", D::kLength, 0.0);
+  if (s.bed.fine_layer < 0) fail_key(bed.at("fine_layer"), "must not be negative");
+  if (bed.has("coarse_scale") && s.bed.fine_layer == 0)
+    fail_key(bed.at("coarse_scale"), "a coarse base needs bed.fine_layer, the thickness of the fine grains on it");
+  if (s.bed.fine_layer > 0) s.block.base.scale = quantity_or(bed, "coarse_scale", D::kNone, 2.0);
+}
+
+// The block's height (and its top layer's, for two resolutions) from the bed it makes.
+void size_block(SceneFile& s) {
+  s.block.height = terra::required_block_height(s.bed, s.block.max_diameter) * 1.05;
+  if (s.block.base.enabled()) s.block.base.top_height = terra::required_top_height(s.bed, s.block.max_diameter);
+}
+
 void read_bed(const YamlNode& bed, SceneFile& s) {
   bed.check_keys(kBedKeys);
   // defaults: the paper's bed for the experiment (Tables 4-6)
@@ -141,9 +158,11 @@ void read_bed(const YamlNode& bed, SceneFile& s) {
   const std::int64_t seed = bed.optional<std::int64_t>("seed", 1);
   if (seed < 0) bed.at("seed").fail("key 'bed.seed': " + std::to_string(seed) + " is negative");
   s.block.seed = static_cast<std::uint64_t>(seed);
-  s.block.side = quantity_or(bed, "block_side", D::kLength, typed(0.025 * grain_scale));
+  read_layers(bed, s);
+  const double block_grains = grain_scale * s.block.base.scale;  // the block holds a few of its largest
+  s.block.side = quantity_or(bed, "block_side", D::kLength, typed(0.025 * block_grains));
   positive(bed, "block_side", s.block.side);
-  s.block.height = terra::required_block_height(s.bed, s.block.max_diameter) * 1.05;
+  size_block(s);
 }
 
 void read_drive(const YamlNode& drive, SceneFile& s) {
@@ -275,7 +294,7 @@ SceneFile load_scene(const YamlNode& root) {
   read_drive(section_or_empty("drive"), s);
   if (s.bed.length == 0.0) {
     s.bed.length = auto_bed_length(s);
-    s.block.height = terra::required_block_height(s.bed, s.block.max_diameter) * 1.05;
+    size_block(s);
   }
   if (const auto sleep = root.find("sleep")) read_sleep(*sleep, s);
   if (const auto outputs = root.find("outputs")) {
@@ -339,6 +358,10 @@ std::vector<std::pair<std::string, std::string>> physics_fields(const SceneFile&
   // keys added after the first studies ran enter only when set away from their default,
   // so the ids of every run before them stay valid
   if (s.shear_modulus_scale != 1.0) fields.emplace_back("bed.shear_modulus_scale", exact(s.shear_modulus_scale));
+  if (s.bed.fine_layer > 0) {
+    fields.emplace_back("bed.fine_layer", exact(s.bed.fine_layer));
+    fields.emplace_back("bed.coarse_scale", exact(s.block.base.scale));
+  }
   if (d.target_pull_error > 0 || d.target_torque_error > 0) {
     fields.emplace_back("drive.target_pull_error", exact(d.target_pull_error));
     fields.emplace_back("drive.target_torque_error", exact(d.target_torque_error));

@@ -51,8 +51,8 @@ TEST_CASE("the paper's studies expand to 63, 7 and 1 runs in every preset", "[st
   CHECK(fine.runs[0].scene.block.min_diameter == 0.006);
   CHECK(fine.runs[0].scene.bed.depth == 0.15);
   CHECK(fine.runs[0].scene.drive.dt == Approx(4.49e-5).epsilon(1e-3));
-  // the accuracy-cost ladder: 8 levels of each of its 2 scenes
-  CHECK(load_study(studies("accuracy_cost.yaml")).runs.size() == 16);
+  // the accuracy-cost ladder: 8 levels of each of its 2 scenes, and the finest on a two-resolution bed
+  CHECK(load_study(studies("accuracy_cost.yaml")).runs.size() == 18);
 }
 
 TEST_CASE("the paper preset holds Table 6's values exactly", "[study]") {
@@ -264,6 +264,46 @@ TEST_CASE("fidelity knobs: grain_scale sizes the grains, dt_fraction the step", 
     INFO(text);
     CHECK_THROWS_WITH(load_study(write_file("knobs.yaml", std::string(kBase) + text)),
                       Contains("knobs.yaml:7:") && Contains(message));
+  }
+}
+
+TEST_CASE("two resolutions: bed.fine_layer on a base of coarse_scale times the grains", "[study]") {
+  const std::string base = R"(study: layered
+scene:
+  experiment: slip_drive
+  wheel: {type: mer}
+  bed: {width: 0.2 m, length: 0.5 m, depth: 0.15 m, amplitude: 5 mm, wavenumber: 30 rad/m}
+  drive: {slip: 0.3, hold: 3 s}
+)";
+  const auto scenes = load_study(write_file("layered.yaml", base + R"(matrix:
+  - rows: [{}, {bed.fine_layer: 40 mm}, {bed.fine_layer: 40 mm, bed.coarse_scale: 3}]
+)")).runs;
+  REQUIRE(scenes.size() == 3);
+  const campaign::SceneFile &one = scenes[0].scene, &two = scenes[1].scene, &three = scenes[2].scene;
+  // one resolution: no layer field, so every id from before the key stays valid
+  CHECK_THAT(campaign::run_key_text(one), !Contains("fine_layer") && !Contains("coarse_scale") && !Contains("base."));
+  CHECK_FALSE(one.block.base.enabled());
+  CHECK(one.block.side == 0.025);
+  // two: coarse_scale 2 unless given, a block of a few coarse grains, the top layer sized
+  // for the fine layer, the profile's peak-to-peak and one grain above the crests
+  CHECK(two.block.base.scale == 2.0);
+  CHECK(three.block.base.scale == 3.0);
+  CHECK(two.block.side == 0.05);
+  CHECK(three.block.side == Approx(0.075).epsilon(1e-15));
+  CHECK(two.block.base.top_height == Approx(0.04 + 0.01 + 0.008).epsilon(1e-14));
+  CHECK_THAT(campaign::run_key_text(two), Contains("bed.fine_layer=0.04") && Contains("bed.coarse_scale=2\n"));
+  CHECK(std::set<std::string>{scenes[0].id, scenes[1].id, scenes[2].id}.size() == 3);
+  const campaign::SceneFile again =
+      campaign::load_scene_file(write_file("layered_resolved.yaml", campaign::resolved_scene_yaml(three)));
+  CHECK(campaign::run_key_text(again) == campaign::run_key_text(three));
+
+  for (const auto& [text, message] : std::vector<std::pair<std::string, std::string>>{
+           {"matrix: {rows: [{bed.coarse_scale: 2}]}\n", "a coarse base needs bed.fine_layer"},
+           {"matrix: {rows: [{bed.fine_layer: -1 mm}]}\n", "must not be negative"},
+           {"matrix: {rows: [{bed.fine_layer: 40 mm, bed.coarse_scale: 5}]}\n", "bed.coarse_scale"},
+           {"matrix: {rows: [{bed.fine_layer: 120 mm}]}\n", "not one coarse grain"}}) {
+    INFO(text);
+    CHECK_THROWS_WITH(load_study(write_file("layers.yaml", base + text)), Contains("layers.yaml:") && Contains(message));
   }
 }
 
