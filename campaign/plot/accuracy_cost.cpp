@@ -27,7 +27,8 @@ Drawing accuracy_cost(PlotContext& ctx) {
   {
     std::ofstream out = data_file(ctx, "accuracy-cost.dat",
                                   "one block per scene: core-hours, Δ drawbar pull N, SE, Δ torque N m, SE, "
-                                  "Δ sinkage mm, SE, grain scale, depth m (Δ: minus the scene's finest run)");
+                                  "Δ sinkage mm, SE, grain scale, depth m, fine layer m (0: one resolution), "
+                                  "coarse scale (Δ: minus the scene's finest run)");
     std::string scene;
     for (const AccuracyCostRow& r : rows) {
       if (r.scene != scene) {
@@ -39,7 +40,8 @@ Drawing accuracy_cost(PlotContext& ctx) {
       const double hours = r.cpu_seconds / 3600;
       out << dat(hours) << ' ' << dat(r.drawbar_pull_diff.mean) << ' ' << dat(r.drawbar_pull_diff.std_error) << ' '
           << dat(r.torque_diff.mean) << ' ' << dat(r.torque_diff.std_error) << ' ' << dat(1e3 * r.sinkage_diff.mean)
-          << ' ' << dat(1e3 * r.sinkage_diff.std_error) << ' ' << dat(r.grain_scale) << ' ' << dat(r.depth) << '\n';
+          << ' ' << dat(1e3 * r.sinkage_diff.std_error) << ' ' << dat(r.grain_scale) << ' ' << dat(r.depth) << ' '
+          << dat(r.fine_layer) << ' ' << dat(r.coarse_scale) << '\n';
     }
   }
   const std::array<const char*, 3> colours{"#2166ac", "#b2182b", "#1b7837"};
@@ -48,7 +50,8 @@ Drawing accuracy_cost(PlotContext& ctx) {
     for (const auto& [scene, index] : scenes)
       plot += fmt::format(
           ", \"accuracy-cost.dat\" index {0} using 1:{1}:{2} with yerrorlines lw 1.5 pt 7 lc \"{3}\" title {4}, "
-          "\"accuracy-cost.dat\" index {0} using 1:{1}:(sprintf(\"%gx, %g m\", $8, $9)) with labels offset 0,1 "
+          "\"accuracy-cost.dat\" index {0} using 1:{1}:($10 > 0 ? sprintf(\"%gx on %gx, %g m\", $8, $8 * $11, $9) : "
+          "sprintf(\"%gx, %g m\", $8, $9)) with labels offset 0,1 "
           "font \",8\" tc \"{3}\" notitle",
           index, column, column + 1, colours[static_cast<size_t>(index) % colours.size()], quoted(scene));
     return plot + "\n";

@@ -67,7 +67,9 @@ std::vector<AccuracyCostRow> accuracy_cost_rows(SqliteDb& db, const std::string&
       "r.soil_particles, r.wheel_members, r.simulated_time, r.wall_seconds, "
       // a run recorded before CPU time was: its wall seconds times its threads
       "COALESCE(NULLIF(r.cpu_seconds, 0), r.wall_seconds * (SELECT threads FROM runs WHERE id = r.run_id)), "
-      "r.drawbar_pull, r.drawbar_pull_se, r.torque, r.torque_se, r.sinkage, r.sinkage_se "
+      "r.drawbar_pull, r.drawbar_pull_se, r.torque, r.torque_se, r.sinkage, r.sinkage_se, "
+      "COALESCE((SELECT value FROM run_params p WHERE p.run_id = r.run_id AND p.name = 'bed.fine_layer'), 0), "
+      "COALESCE((SELECT value FROM run_params p WHERE p.run_id = r.run_id AND p.name = 'bed.coarse_scale'), 1) "
       "FROM run_results r JOIN study_runs m ON m.study = r.study AND m.preset = r.preset AND m.run_id = r.run_id "
       "WHERE r.study = ? AND r.preset = ? AND r.status = 'done' ORDER BY m.position");
   q.bind(1, study).bind(2, preset);
@@ -89,6 +91,8 @@ std::vector<AccuracyCostRow> accuracy_cost_rows(SqliteDb& db, const std::string&
     r.drawbar_pull = {column(row, 14), column(row, 15)};
     r.torque = {column(row, 16), column(row, 17)};
     r.sinkage = {column(row, 18), column(row, 19)};
+    r.fine_layer = column(row, 20);
+    r.coarse_scale = column(row, 21);
     done.push_back(r);
   }
   std::map<std::string, std::vector<AccuracyCostRow>> by_scene;
@@ -118,7 +122,8 @@ Table accuracy_cost_table(const std::vector<AccuracyCostRow>& rows, TableFormat 
   if (csv)
     t.header = {"scene", "grain_scale", "member_scale", "depth_m", "dt_s", "soil_particles", "wheel_members",
                 "steps", "wall_s", "cpu_s", "drawbar_pull_N", "drawbar_pull_se", "torque_Nm", "torque_se",
-                "sinkage_m", "sinkage_se", "drawbar_pull_diff", "torque_diff", "sinkage_diff", "run"};
+                "sinkage_m", "sinkage_se", "drawbar_pull_diff", "torque_diff", "sinkage_diff", "fine_layer_m",
+                "coarse_scale", "run"};
   else
     t.header = {"scene", "grains", "members", "depth (m)", "dt (s)", "soil", "wheel", "steps", "wall (s)",
                 "core-h", "drawbar pull (N)", "torque (N m)", "sinkage (mm)", "Δ pull (N)", "Δ torque (N m)",
@@ -130,13 +135,18 @@ Table accuracy_cost_table(const std::vector<AccuracyCostRow>& rows, TableFormat 
                         std::to_string(r.soil_particles), std::to_string(r.wheel_members), std::to_string(r.steps),
                         g(r.wall_seconds), g(r.cpu_seconds), g(r.drawbar_pull.mean), g(r.drawbar_pull.std_error),
                         g(r.torque.mean), g(r.torque.std_error), g(r.sinkage.mean), g(r.sinkage.std_error),
-                        g(r.drawbar_pull_diff.mean), g(r.torque_diff.mean), g(r.sinkage_diff.mean), r.run_id});
+                        g(r.drawbar_pull_diff.mean), g(r.torque_diff.mean), g(r.sinkage_diff.mean),
+                        g(r.fine_layer), g(r.coarse_scale), r.run_id});
       continue;
     }
     const auto diff = [&r](const MeanWithError& d, double scale, int digits) {
       return r.finest ? std::string("finest") : cell(d, scale, digits, /*mark_unclear=*/true);
     };
-    t.rows.push_back({r.scene, fmt::format("{:g}×", r.grain_scale), fmt::format("{:g}×", r.member_scale),
+    // a two-resolution bed: "1× on 2× below 40 mm"
+    const std::string grains = r.fine_layer > 0 ? fmt::format("{:g}× on {:g}× below {:g} mm", r.grain_scale,
+                                                              r.grain_scale * r.coarse_scale, r.fine_layer * 1e3)
+                                                : fmt::format("{:g}×", r.grain_scale);
+    t.rows.push_back({r.scene, grains, fmt::format("{:g}×", r.member_scale),
                       fmt::format("{:g}", r.depth), fmt::format("{:.3g}", r.dt), std::to_string(r.soil_particles),
                       std::to_string(r.wheel_members), std::to_string(r.steps), fmt::format("{:.0f}", r.wall_seconds),
                       std::isfinite(r.cpu_seconds) ? fmt::format("{:.3f}", r.cpu_seconds / 3600) : "-",

@@ -18,6 +18,7 @@ struct AccuracyCostRow {
   std::string scene;  // "flat, slip 0.30" or "A 19.5 mm, ω_p 32.2 rad/m, slip 0.05"
   double grain_scale = 0.0;   // smallest grain / the paper's 4 mm
   double member_scale = 0.0, depth = 0.0, dt = 0.0;
+  double fine_layer = 0.0, coarse_scale = 1.0;  // a two-resolution bed's (bed.fine_layer; 0: one resolution)
   long soil_particles = 0, wheel_members = 0;
   long steps = 0;
   // cpu: the workers' CPU seconds; for a run recorded before they were (schema 3), its

@@ -281,6 +281,6 @@ TEST_CASE("export and plot accuracy-cost: cost and means per level against the f
   check_svg(out / "accuracy-cost.svg");
   const std::string data = read(out / "accuracy-cost.dat");
   CHECK_THAT(data, Contains("# flat, slip 0.30"));
-  CHECK_THAT(data, Contains("0.333333333 3 0.640312424 2 0.141421356 0 1.41421356 4 0.08\n"));
-  CHECK_THAT(data, Contains("1 0 0 0 0 0 0 1 0.08\n"));  // the finest
+  CHECK_THAT(data, Contains("0.333333333 3 0.640312424 2 0.141421356 0 1.41421356 4 0.08 0 1\n"));
+  CHECK_THAT(data, Contains("1 0 0 0 0 0 0 1 0.08 0 1\n"));  // the finest (one resolution)
 }
