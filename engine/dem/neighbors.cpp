@@ -337,10 +337,11 @@ void NeighborSearch::build(const Scene& scene, State& state, int threads) {
     const double ri_skin = radius[i] + skin;
     std::vector<std::pair<int, int>>& held = held_rows[omp_get_thread_num()];
     // captures by value: loads through a captured reference could alias out's storage
-    append_near(xi, out, [=, &held, &w = wrap](const Binned& b) {
-      if (b.held && b.index < i) {
+    append_near(xi, out, [=, &held, &w = wrap](const Binned& b) -> bool {
+      if (b.held && b.index < i) {  // not this row's pair (j > i), perhaps the held row's
         const double reach = (b.radius + skin) + radius[i];
         if (w.distance_sq(b.position, xi) < reach * reach) held.emplace_back(b.index, i);
+        return false;
       }
       const double reach = ri_skin + b.radius;
       return (b.index > i) & (w.distance_sq(xi, b.position) < reach * reach);
