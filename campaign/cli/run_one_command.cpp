@@ -64,7 +64,6 @@ int run_one(const RunOneOptions& o, const CliStreams& io) {
   fmt::print(io.out, "bed: {} spheres ({} frozen), bulk density {:.0f} kg/m^3, solid fraction {:.3f}, "
              "coordination {:.2f}, built in {:.1f} s\n",
              f.particles, f.frozen, f.bulk_density, f.solid_fraction, f.coordination, f.build_seconds);
-  if (f.layers.enabled()) fmt::print(io.out, "bed layers: {}\n", terra::describe_layers(bed));
 
   RunSceneOptions run;
   run.run_dir = std::filesystem::path(o.out_dir) / std::filesystem::path(o.scene).stem();

@@ -32,6 +32,10 @@ class FileLock {
   int fd_ = -1;
 };
 
+void log_layers(const std::string& key, const terra::SoilBed& bed, const std::function<void(const std::string&)>& log) {
+  if (bed.figures.layers.enabled()) log("bed " + key + ": layers: " + terra::describe_layers(bed));
+}
+
 }  // namespace
 
 std::filesystem::path bed_path(const std::filesystem::path& cache, const SceneFile& s) {
@@ -48,6 +52,7 @@ terra::SoilBed obtain_bed(const SceneFile& s, const std::filesystem::path& cache
     try {
       terra::LoadedBed loaded = terra::load_bed(path.string(), key);
       log("bed " + key + ": from the cache " + path.string());
+      log_layers(key, loaded.bed, log);
       return std::move(loaded.bed);
     } catch (const wheelsoil::IntegrityError& e) {
       // never used: kept aside for a look, and built again
@@ -61,6 +66,7 @@ terra::SoilBed obtain_bed(const SceneFile& s, const std::filesystem::path& cache
       terra::build_block(s.block, threads, [&log](const std::string& line) { log("  block: " + line); });
   terra::SoilBed bed = terra::tile_and_carve(block, s.bed, s.block.material, threads);
   terra::save_bed(path.string(), bed, terra::bed_key_text(s.block, s.bed));  // atomic and sealed
+  log_layers(key, bed, log);
   return bed;
 }
 
