@@ -39,6 +39,9 @@
 //  - bed.grain_scale: s (instead of min/max_diameter): the paper's 4-8 mm grains
 //    times s, and a block side of 0.025 m x s unless given; the material stays the
 //    paper's (Table 2), so only the size changes.
+//  - bed.fine_layer: t (and bed.coarse_scale: k, default 2): a two-resolution bed, the
+//    bed's grains reaching t below the profile's troughs on a base of grains k times
+//    their size (terra::CoarseBase), in blocks of 0.025 m x s x k unless given.
 //  - bed.shear_modulus_scale: g: the soil's shear modulus (Table 2: 24 MPa) and the
 //    laws' Hertz coefficients kn, kt times g.
 //  - drive.dt_fraction: f (instead of dt): dt = f x the Rayleigh time of the smallest
