@@ -48,6 +48,31 @@ cat <<'MID'
   rough run and 0.35 core-h for the 2.7 s flat one: a factor of 2 in grain size is a
   factor of about 16 in time (8 in spheres, 2 in steps).
 
+## The two-resolution rows (2026-12-18 run)
+
+The finest level again, on beds of the paper's grains over grains twice their size
+(`1× on 2× below 40 mm`: the fine grains reach at least 40 mm under the troughs;
+results/two_resolution_beds.md says how the beds are made and what their interface is
+like). Same machine, two workers of one thread, a build sharing it for 8 of the 50
+minutes (core-h is CPU time, which that barely inflates).
+
+- **A 40 mm fine layer keeps drawbar pull**: within 0.08 ± 1.45 N (rough, slip 0.05) and
+  0.51 ± 0.63 N (flat, slip 0.3) of the one-resolution bed.
+- **It reads torque and sinkage a little low**: torque −0.170 ± 0.119 N m (rough, 1.4 SE)
+  and −0.175 ± 0.052 N m (flat, 3.4 SE, −4.6 %); sinkage −1.4 mm (rough, within its
+  error) and −2.4 mm (flat; a flat run's sinkage error is about 7× too small by
+  results/replicates.md, so about 2 combined SE). The bed over a coarse base is a little
+  firmer.
+- **20 mm is too thin.** About one sinkage deep, it puts the coarse grains under the
+  wheel: on the flat bed at slip 0.3 drawbar pull is 7.2 ± 0.9 N too high and sinkage
+  4.9 mm too low. On the rough profile at slip 0.05, where the layer is thicker under the
+  crests and the wheel sinks less, pull stays within 0.7 ± 1.4 N but torque is 0.26 ±
+  0.13 N m low. So the fine layer must be about twice the sinkage deep.
+- **What it saves is limited by the wheel.** The 40 mm bed has 42 % of the flat bed's
+  spheres and 57 % of the rough one's, and costs 50 % (flat) and 79 % (rough) of the
+  one-resolution run's CPU time. At the paper's size the wheel's 92,341 members cost as
+  much as the soil they touch.
+
 MID
 cat <<'MID'
 ## Figure

@@ -57,14 +57,15 @@ matrix:
       - {bed.grain_scale: 4,    wheel.member_scale: 4,    bed.depth: 0.08 m}
   - rows: *levels
     set: {drive.slip: 0.30}
-  # The frontier (issue #15): the finest level on a two-resolution bed. The paper's grains
-  # fill the top 40 mm under the profile's troughs: about twice the finest level's mean
-  # sinkage (18-21 mm), 8 grouser heights (5 mm), 5-10 grain diameters. Below them, grains
-  # twice their size (bed.coarse_scale 2) with the same material and contact law (no
-  # coarse-graining rule: whether one is needed is what this row measures;
-  # results/two_resolution_beds.md).
+  # The frontier (issue #15): the finest level on two-resolution beds. The paper's grains
+  # fill the top 40 mm under the profile's troughs (about twice the finest level's mean
+  # sinkage of 18-21 mm, 8 grouser heights of 5 mm, 5-10 grain diameters) or 20 mm (about
+  # the sinkage). Below them, grains twice their size (bed.coarse_scale 2) with the same
+  # material and contact law (no coarse-graining rule: whether one is needed is what these
+  # rows measure; results/two_resolution_beds.md).
   - set: {drive.slip: 0.05, bed.amplitude: 19.5 mm, bed.wavenumber: 32.2 rad/m}
     rows: &frontier
       - {bed.grain_scale: 1, wheel.member_scale: 1, bed.depth: 0.15 m, bed.fine_layer: 40 mm, bed.coarse_scale: 2}
+      - {bed.grain_scale: 1, wheel.member_scale: 1, bed.depth: 0.15 m, bed.fine_layer: 20 mm, bed.coarse_scale: 2}
   - rows: *frontier
     set: {drive.slip: 0.30}

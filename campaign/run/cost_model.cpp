@@ -22,9 +22,11 @@ double spheres_in_layer(const SceneFile& s, double a, double b, double thickness
 double estimated_spheres(const SceneFile& s) {
   const double a = s.block.min_diameter, b = s.block.max_diameter;
   if (!s.block.base.enabled()) return spheres_in_layer(s, a, b, s.bed.depth);
-  // two resolutions: the fine layer reaches fine_layer below the troughs, so on average
-  // fine_layer + amplitude below the surface
-  const double fine = std::min(s.bed.depth, s.bed.fine_layer + s.bed.profile.amplitude), k = s.block.base.scale;
+  // two resolutions: the top pour with its overfill, less what the carve takes above the
+  // troughs (the peak-to-peak and a grain), reaches that far below the troughs, so on
+  // average one amplitude more below the surface
+  const double A = s.bed.profile.amplitude, k = s.block.base.scale;
+  const double fine = std::min(s.bed.depth, s.block.base.top_height * (1 + s.block.overfill) - A - b);
   return spheres_in_layer(s, a, b, fine) + spheres_in_layer(s, k * a, k * b, s.bed.depth - fine);
 }
 

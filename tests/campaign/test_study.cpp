@@ -8,6 +8,7 @@
 #include <set>
 
 #include "cli_runner.hpp"
+#include "run/cost_model.hpp"
 #include "study/study.hpp"
 #include "study/units.hpp"
 
@@ -51,8 +52,8 @@ TEST_CASE("the paper's studies expand to 63, 7 and 1 runs in every preset", "[st
   CHECK(fine.runs[0].scene.block.min_diameter == 0.006);
   CHECK(fine.runs[0].scene.bed.depth == 0.15);
   CHECK(fine.runs[0].scene.drive.dt == Approx(4.49e-5).epsilon(1e-3));
-  // the accuracy-cost ladder: 8 levels of each of its 2 scenes, and the finest on a two-resolution bed
-  CHECK(load_study(studies("accuracy_cost.yaml")).runs.size() == 18);
+  // the accuracy-cost ladder: 8 levels of each of its 2 scenes, and the finest on two two-resolution beds
+  CHECK(load_study(studies("accuracy_cost.yaml")).runs.size() == 20);
 }
 
 TEST_CASE("the paper preset holds Table 6's values exactly", "[study]") {
@@ -293,6 +294,9 @@ scene:
   CHECK(two.block.base.top_height == Approx(0.04 + 0.01 + 0.008).epsilon(1e-14));
   CHECK_THAT(campaign::run_key_text(two), Contains("bed.fine_layer=0.04") && Contains("bed.coarse_scale=2\n"));
   CHECK(std::set<std::string>{scenes[0].id, scenes[1].id, scenes[2].id}.size() == 3);
+  // the plan counts both layers: fewer spheres under a coarser base
+  CHECK(campaign::estimated_spheres(two) < 0.6 * campaign::estimated_spheres(one));
+  CHECK(campaign::estimated_spheres(three) < campaign::estimated_spheres(two));
   const campaign::SceneFile again =
       campaign::load_scene_file(write_file("layered_resolved.yaml", campaign::resolved_scene_yaml(three)));
   CHECK(campaign::run_key_text(again) == campaign::run_key_text(three));
