@@ -39,12 +39,17 @@ std::vector<dem::SphereDesc> spheres_of(const dem::World& world) {
   return out;
 }
 
+// The highest sphere top.
+double top_of(const std::vector<dem::SphereDesc>& spheres) {
+  double top = 0.0;
+  for (const auto& s : spheres) top = std::max(top, s.position.z() + s.radius);
+  return top;
+}
+
 // The block scene for one stage: same material, floor, periodic x, y; a lid if asked.
 dem::SceneDesc stage_scene(const BlockParams& p, std::vector<dem::SphereDesc> spheres, double lid_z) {
   dem::SceneDesc d = periodic_soil_box(p.material, p.law, p.dt);
-  double top = 0.0;
-  for (const auto& s : spheres) top = std::max(top, s.position.z() + s.radius);
-  d.domain = {dem::Vec3(0, 0, -p.max_diameter), dem::Vec3(p.side, p.side, top + 0.5)};
+  d.domain = {dem::Vec3(0, 0, -p.max_diameter), dem::Vec3(p.side, p.side, top_of(spheres) + 0.5)};
   if (lid_z > 0) {
     dem::PlaneWallDesc lid;
     lid.name = "lid";
@@ -57,8 +62,13 @@ dem::SceneDesc stage_scene(const BlockParams& p, std::vector<dem::SphereDesc> sp
   return d;
 }
 
-void check_stage(const SettleReport& r, const std::string& stage) {
+// One stage of the procedure: settle, stop on a failed guard, say how it ended.
+SettleReport settle_stage(dem::World& world, const SettleCriterion& criterion, const std::string& stage,
+                          const std::string& done, const std::function<void(const std::string&)>& say) {
+  SettleReport r = settle(world, criterion);
   if (!r.status.ok()) throw std::runtime_error("soil block, " + stage + ": " + r.status.message);
+  say(done + ": " + r.describe());
+  return r;
 }
 
 // Volume of a sphere (centre z = c, radius r) between the planes z = a and z = b.
@@ -154,15 +164,11 @@ dem::SceneDesc first_pour(const BlockParams& p, int threads, SoilBlock& block, s
   std::ostringstream what;
   what << "pouring a base of " << base.scene().sphere_count << " spheres " << k << " times the size";
   say(what.str());
-  block.base_pour = settle(base, p.pour_settle);
-  check_stage(block.base_pour, "base pour");
-  say("base poured: " + block.base_pour.describe());
+  block.base_pour = settle_stage(base, p.pour_settle, "base pour", "base poured", say);
   std::vector<dem::SphereDesc> spheres = spheres_of(base);
-  double top = 0.0;
-  for (const auto& s : spheres) top = std::max(top, s.position.z() + s.radius);
   // another stream of the seed for the top grains
-  const dem::SceneDesc grains =
-      pour_scene(p, p.min_diameter, p.max_diameter, p.base.top_height, top, p.seed ^ 0x9e3779b97f4a7c15ULL);
+  const dem::SceneDesc grains = pour_scene(p, p.min_diameter, p.max_diameter, p.base.top_height, top_of(spheres),
+                                           p.seed ^ 0x9e3779b97f4a7c15ULL);
   in_base.assign(spheres.size(), 1);
   in_base.resize(spheres.size() + grains.spheres.size(), 0);
   spheres.insert(spheres.end(), grains.spheres.begin(), grains.spheres.end());
@@ -209,27 +215,19 @@ SoilBlock build_block(const BlockParams& p, int threads, const Progress& progres
   dem::World pouring(first_pour(p, threads, block, in_base, say), threads);
   follow_order(pouring, in_base);
   say("pouring " + std::to_string(pouring.scene().sphere_count) + " spheres");
-  block.pour = settle(pouring, p.pour_settle);
-  check_stage(block.pour, "pour");
-  say("poured: " + block.pour.describe());
+  block.pour = settle_stage(pouring, p.pour_settle, "pour", "poured", say);
 
   // 2. compress under a servoed lid at the compaction pressure, settle again
-  std::vector<dem::SphereDesc> spheres = spheres_of(pouring);
-  double top = 0.0;
-  for (const auto& s : spheres) top = std::max(top, s.position.z() + s.radius);
-  dem::World pressing(stage_scene(p, spheres, top + 0.25 * p.min_diameter), threads);
+  const std::vector<dem::SphereDesc> spheres = spheres_of(pouring);
+  dem::World pressing(stage_scene(p, spheres, top_of(spheres) + 0.25 * p.min_diameter), threads);
   follow_order(pressing, in_base);
-  block.compress = settle(pressing, p.compress_settle);
-  check_stage(block.compress, "compression");
+  block.compress = settle_stage(pressing, p.compress_settle, "compression", "compressed", say);
   block.lid_pressure = pressing.state().walls[1].filtered_force / (p.side * p.side);
-  say("compressed: " + block.compress.describe());
 
   // ... remove the lid and let it relax
   dem::World relaxing(stage_scene(p, spheres_of(pressing), -1.0), threads);
   follow_order(relaxing, in_base);
-  block.relax = settle(relaxing, p.relax_settle);
-  check_stage(block.relax, "relaxation");
-  say("relaxed: " + block.relax.describe());
+  block.relax = settle_stage(relaxing, p.relax_settle, "relaxation", "relaxed", say);
 
   // the block, wrapped into [0, side) across, at rest
   block.spheres = spheres_of(relaxing);
