@@ -111,10 +111,10 @@ TEST_CASE("campaign query opens the database read-only", "[store][query]") {
 
 TEST_CASE("schema 5 migrates a shipped database: rows and views kept, 'queued' and job ids recorded",
           "[campaign][store]") {
-  // a copy of the committed results: never written to itself
+  // a copy of a schema-4 database (tests/data/README.md): never written to itself
   const std::string db = tmp("migrate_v4.db");
   std::filesystem::remove(db);
-  std::filesystem::copy_file(std::string(WHEELSOIL_SOURCE_DIR) + "/results/campaign.db", db);
+  std::filesystem::copy_file(std::string(WHEELSOIL_SOURCE_DIR) + "/tests/data/campaign_schema4.db", db);
   const auto scalar = [](campaign::SqliteDb& d, const std::string& sql) {
     campaign::Statement q = d.prepare(sql);
     REQUIRE(q.step());
@@ -154,7 +154,7 @@ TEST_CASE("status and plan read a shipped schema-4 database as it is: no job ids
           "[campaign][store]") {
   const std::string db = tmp("shipped_v4.db");
   std::filesystem::remove(db);
-  std::filesystem::copy_file(std::string(WHEELSOIL_SOURCE_DIR) + "/results/campaign.db", db);
+  std::filesystem::copy_file(std::string(WHEELSOIL_SOURCE_DIR) + "/tests/data/campaign_schema4.db", db);
   const std::string study = std::string(WHEELSOIL_SOURCE_DIR) + "/studies/rough_terrain.yaml";
   const Cli status = run({"status", study, "--db", db});
   INFO(status.out << status.err);
