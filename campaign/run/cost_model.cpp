@@ -7,14 +7,15 @@
 #include <numeric>
 #include <vector>
 
+#include "terra/soil_bed.hpp"
+
 namespace campaign {
 
 namespace {
 
 // Spheres of diameters uniform in [a, b] in a packed layer of the bed `thickness` deep.
 double spheres_in_layer(const SceneFile& s, double a, double b, double thickness) {
-  const double d3 = b > a ? (b * b * b * b - a * a * a * a) / (4 * (b - a)) : a * a * a;
-  return 0.57 * s.bed.width * s.bed.length * thickness / (M_PI / 6 * d3);
+  return 0.57 * s.bed.width * s.bed.length * thickness / terra::mean_sphere_volume(a, b);
 }
 
 }  // namespace

@@ -14,8 +14,8 @@
 namespace campaign {
 
 // Soil spheres the bed should hold: its volume at the solid fraction our beds reach
-// (0.57, results/beds_and_wheels.md) over the mean volume of a grain with diameters
-// uniform in [a, b] (E[d^3] = (b^4 - a^4) / (4 (b - a))).
+// (0.57, results/beds_and_wheels.md) over the mean volume of a grain
+// (terra::mean_sphere_volume); with two resolutions, each layer's.
 double estimated_spheres(const SceneFile& s);
 
 // Simulated seconds of the drive: rest, ramp and hold.

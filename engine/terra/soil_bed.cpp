@@ -21,12 +21,6 @@ BlockParams::BlockParams() : material(paper_soil()), law(paper_soil_soil_law()) 
 
 namespace {
 
-// Mean sphere volume for diameters uniform in [a, b]: (pi/6) E[d^3].
-double mean_sphere_volume(double a, double b) {
-  const double mean_d3 = a == b ? a * a * a : (b * b * b * b - a * a * a * a) / (4.0 * (b - a));
-  return M_PI / 6.0 * mean_d3;
-}
-
 double sphere_volume(double r) { return 4.0 / 3.0 * M_PI * r * r * r; }
 
 // The spheres of a world, back as descriptions (for the next stage's scene).
@@ -176,6 +170,11 @@ dem::SceneDesc first_pour(const BlockParams& p, int threads, SoilBlock& block, s
 }
 
 }  // namespace
+
+double mean_sphere_volume(double a, double b) {
+  const double mean_d3 = a == b ? a * a * a : (b * b * b * b - a * a * a * a) / (4.0 * (b - a));
+  return M_PI / 6.0 * mean_d3;
+}
 
 double required_block_height(const BedParams& bed, double max_diameter) {
   return bed.depth + 2.0 * std::abs(bed.profile.amplitude) + 2.0 * max_diameter;

@@ -116,4 +116,8 @@ double required_block_height(const BedParams& bed, double max_diameter);
 // (BlockParams::overfill is the margin).
 double required_top_height(const BedParams& bed, double max_diameter);
 
+// Mean volume of a grain with diameters uniform in [a, b]: (pi/6) E[d^3], with
+// E[d^3] = (b^4 - a^4) / (4 (b - a)).
+double mean_sphere_volume(double a, double b);
+
 }  // namespace terra
