@@ -61,8 +61,9 @@ matrix:
   # fill the top 40 mm under the profile's troughs (about twice the finest level's mean
   # sinkage of 18-21 mm, 8 grouser heights of 5 mm, 5-10 grain diameters) or 20 mm (about
   # the sinkage). Below them, grains twice their size (bed.coarse_scale 2) with the same
-  # material and contact law (no coarse-graining rule: whether one is needed is what these
-  # rows measure; results/two_resolution_beds.md).
+  # material and contact law: Hertz, sjkr and cdt are invariant under the scaling (forces
+  # as the grain size squared, the rules of Thakur et al. 2015 and Feng & Owen 2014 hold
+  # by themselves), so no parameter is rescaled (results/two_resolution_beds.md).
   - set: {drive.slip: 0.05, bed.amplitude: 19.5 mm, bed.wavenumber: 32.2 rad/m}
     rows: &frontier
       - {bed.grain_scale: 1, wheel.member_scale: 1, bed.depth: 0.15 m, bed.fine_layer: 40 mm, bed.coarse_scale: 2}

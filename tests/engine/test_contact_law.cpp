@@ -193,3 +193,44 @@ TEST_CASE("cdt rolling resistance stops a rolling sphere at the predicted time",
   const double a = 5.0 / 7.0 * mu_r * g;
   CHECK(world.state().position[0].x() == Approx(v0 * v0 / (2 * a)).epsilon(0.01));
 }
+
+TEST_CASE("the law is similar under scaling: sizes x s give forces x s^2 and torques x s^3",
+          "[engine][contact]") {
+  // Why a coarse base needs no coarse-graining rule (results/two_resolution_beds.md): with
+  // every length x s, Hertz (kn sqrt(R* d) d), sjkr (kc x a lens area) and cdt (mu_r x
+  // Hertz x R*) scale as contact forces must for the same stresses in a bed of grains s
+  // times larger (so does the tangential spring, kt sqrt(R* d) x a displacement x s, which
+  // the set-up evaluation leaves at zero). Damping does not; the paper's is 1e-9 of
+  // critical, left out here. Two contacts of one free sphere, in the evaluation before
+  // the first step: an oblique one with a frozen sphere and one with a plane wall.
+  dem::ContactLaw law = fixtures::elastic_law(0.5);
+  law.kc = 5000.0;
+  law.mu_r = 0.9;
+  struct Result {
+    Vec3 force, torque;
+  };
+  const auto evaluate = [&](double s) {
+    dem::SceneDesc d = fixtures::soil_scene(law);
+    const Vec3 n = Vec3(1, 2, 2) / 3.0;  // j to i
+    const Vec3 xj(0, 0, s * 1e-3), xi = xj + s * 4.6e-3 * n;
+    d.spheres.push_back({xj, Vec3::Zero(), Vec3::Zero(), s * 2e-3, 0, true});
+    d.spheres.push_back({xi, Vec3::Zero(), Vec3(3, -1, 2), s * 3e-3, 0, false});
+    // 0.2 mm into the floor
+    d.walls.push_back({"floor", Vec3(0, 0, xi.z() - s * 2.8e-3), Vec3::UnitZ(), 0, Vec3::Zero(), std::nullopt});
+    dem::World world(d, 1);
+    REQUIRE(world.scene().effects.cohesion);
+    REQUIRE(world.scene().effects.rolling);
+    const int i = world.state().motion[0] == dem::Motion::kFrozen ? 1 : 0;
+    return Result{world.state().force[i], world.state().torque[i]};
+  };
+  const Result one = evaluate(1.0);
+  // both contacts act: the floor pushes up, the frozen sphere along n, cohesion pulls back
+  REQUIRE(one.force.x() > 0);
+  REQUIRE(one.torque.norm() > 0);
+  for (double s : {2.0, 3.0}) {
+    INFO("s = " << s);
+    const Result big = evaluate(s);
+    CHECK((big.force - s * s * one.force).norm() < 1e-12 * s * s * one.force.norm());
+    CHECK((big.torque - s * s * s * one.torque).norm() < 1e-12 * s * s * s * one.torque.norm());
+  }
+}
