@@ -87,11 +87,7 @@ LayerFigures measure_layers(const std::vector<dem::SphereDesc>& spheres, const s
     (in_base[i] ? base_top : top_top) = std::max(in_base[i] ? base_top : top_top, s.position.z());
     if (in_base[i]) base_max_d = std::max(base_max_d, 2.0 * s.radius);
   }
-  const auto solid_fraction = [&](double a, double b) {
-    double v = 0.0;
-    for (const auto& s : spheres) v += slab_volume(s.position.z(), s.radius, a, b);
-    return v / (area * (b - a));
-  };
+  const auto solid_fraction = [&](double a, double b) { return solid_fraction_between(spheres, side, a, b); };
   f.base_solid_fraction = solid_fraction(0.25 * base_top, 0.75 * base_top);
   f.interface_height = base_volume / (area * f.base_solid_fraction);
   const double zi = f.interface_height;
@@ -170,6 +166,12 @@ dem::SceneDesc first_pour(const BlockParams& p, int threads, SoilBlock& block, s
 }
 
 }  // namespace
+
+double solid_fraction_between(const std::vector<dem::SphereDesc>& spheres, double side, double a, double b) {
+  double v = 0.0;
+  for (const auto& s : spheres) v += slab_volume(s.position.z(), s.radius, a, b);
+  return v / (side * side * (b - a));
+}
 
 double mean_sphere_volume(double a, double b) {
   const double mean_d3 = a == b ? a * a * a : (b * b * b * b - a * a * a * a) / (4.0 * (b - a));

@@ -120,4 +120,8 @@ double required_top_height(const BedParams& bed, double max_diameter);
 // E[d^3] = (b^4 - a^4) / (4 (b - a)).
 double mean_sphere_volume(double a, double b);
 
+// Solid fraction of a periodic block's slice a <= z <= b (side x side across): the
+// spheres' volume between the two planes over the slice's.
+double solid_fraction_between(const std::vector<dem::SphereDesc>& spheres, double side, double a, double b);
+
 }  // namespace terra
