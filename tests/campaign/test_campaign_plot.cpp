@@ -229,17 +229,21 @@ TEST_CASE("export and plot accuracy-cost: cost and means per level against the f
   using Cli = test_cli::Result;
   using test_cli::run;
   const std::string study_file = tmp("ladder.yaml");
-  std::ofstream(study_file) << known_runs::kLadderStudy;
+  // the ladder, and its finest level again on a two-resolution bed
+  std::string ladder = known_runs::kLadderStudy;
+  const std::string levels = "{bed.grain_scale: 4}]";
+  ladder.replace(ladder.find(levels), levels.size(), "{bed.grain_scale: 4}, {bed.grain_scale: 1, bed.fine_layer: 20 mm}]");
+  std::ofstream(study_file) << ladder;
   const std::string db = tmp("ladder.db");
   std::filesystem::remove(db);
   {
     campaign::CampaignStore store = campaign::CampaignStore::open(db);
     const campaign::Study study = campaign::load_study(study_file);
-    REQUIRE(study.runs.size() == 3);
+    REQUIRE(study.runs.size() == 4);
     store.register_study(study);
-    const double pulls[] = {10.0, 12.0, 13.0}, errors[] = {0.5, 0.3, 0.4};
-    const int soil[] = {80000, 10000, 1250};
-    for (int k = 0; k < 3; ++k) {
+    const double pulls[] = {10.0, 12.0, 13.0, 10.5}, errors[] = {0.5, 0.3, 0.4, 0.2};
+    const int soil[] = {80000, 10000, 1250, 30000};
+    for (int k = 0; k < 4; ++k) {
       campaign::RunOutcome o = known_runs::outcome(pulls[k], 2.0 + k);
       o.metrics["drawbar_pull"]["std_error"] = errors[k];
       o.simulated_time = 1.0;
@@ -283,4 +287,10 @@ TEST_CASE("export and plot accuracy-cost: cost and means per level against the f
   CHECK_THAT(data, Contains("# flat, slip 0.30"));
   CHECK_THAT(data, Contains("0.333333333 3 0.640312424 2 0.141421356 0 1.41421356 4 0.08 0 1\n"));
   CHECK_THAT(data, Contains("1 0 0 0 0 0 0 1 0.08 0 1\n"));  // the finest (one resolution)
+  // the two-resolution bed: a block of its own, drawn as a point, not on the ladder's line
+  CHECK_THAT(data, Contains("# flat, slip 0.30, two-resolution beds\n0.25 0.5 0.538516481 3 0.141421356 0 1.41421356 1 "
+                            "0.08 0.02 2\n"));
+  const std::string script = read(out / "accuracy-cost.gp");
+  CHECK_THAT(script, Contains("index 1 using 1:2:3 with yerrorbars"));
+  CHECK_THAT(script, Contains("index 0 using 1:2:3 with yerrorlines"));
 }
