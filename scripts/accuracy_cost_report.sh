@@ -72,6 +72,13 @@ minutes (core-h is CPU time, which that barely inflates).
   spheres and 57 % of the rough one's, and costs 50 % (flat) and 79 % (rough) of the
   one-resolution run's CPU time. At the paper's size the wheel's 92,341 members cost as
   much as the soil they touch.
+- **A thicker layer takes the torque back; a finer base does not do it cheaper.** Two
+  more flat rows at slip 0.3 (run the same way, 2026-12-18, a sweep sharing the machine):
+  60 mm of fine grains on 2× grains reads pull +0.12 ± 0.71 N, torque −0.067 ± 0.058 N m
+  and sinkage −1.2 mm, every one within the fine level's noise, for 0.262 core-h (75 % of
+  the one-resolution 0.349). 40 mm on grains 1.5× the paper's reads torque −0.005 ± 0.062
+  N m but pull +2.05 ± 0.77 N (2.7 SE), for 0.214 core-h. So the layer should be about
+  three sinkages (60 mm, 8–15 grains) deep, and then a flat run saves a quarter.
 
 MID
 cat <<'MID'

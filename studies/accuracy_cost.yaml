@@ -5,7 +5,7 @@
 #   (b) the rough profile A = 19.5 mm, ω_p = 32.2 rad/m at slip 0.05 (the paper's
 #       largest changes).
 #   campaign plan studies/accuracy_cost.yaml                   # runs, sizes, estimate
-#   campaign run studies/accuracy_cost.yaml                    # about an hour on 2 cores
+#   campaign run studies/accuracy_cost.yaml                    # about two hours on 2 cores
 #   campaign export studies/accuracy_cost.yaml --table accuracy-cost
 #
 # A level is three knobs moved together:
@@ -70,3 +70,9 @@ matrix:
       - {bed.grain_scale: 1, wheel.member_scale: 1, bed.depth: 0.15 m, bed.fine_layer: 20 mm, bed.coarse_scale: 2}
   - rows: *frontier
     set: {drive.slip: 0.30}
+  # Does the torque the 40 mm layer loses (0.18 N m on the flat scene) come back with a
+  # thicker layer, or with a base closer to the paper's grains?
+  - set: {drive.slip: 0.30}
+    rows:
+      - {bed.grain_scale: 1, wheel.member_scale: 1, bed.depth: 0.15 m, bed.fine_layer: 60 mm, bed.coarse_scale: 2}
+      - {bed.grain_scale: 1, wheel.member_scale: 1, bed.depth: 0.15 m, bed.fine_layer: 40 mm, bed.coarse_scale: 1.5}

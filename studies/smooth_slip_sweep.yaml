@@ -28,6 +28,16 @@ presets:
     wheel: {member_scale: 1}
     bed: {width: 0.3 m, length: 0.75 m, depth: 0.1 m, min_diameter: 8 mm, max_diameter: 16 mm, block_side: 0.05 m}
     drive: {forward_speed: 0.05 m/s, rest: 0.3 s, ramp: 0.5 s, hold: 6 s, window: 4 s, dt: 6e-5 s}
+  frontier:
+    # The sweep at the finest level this machine runs in an hour (issue #15): the paper's
+    # grains, wheel and dt (Table 4) in a 40 mm top layer over grains twice their size,
+    # 0.15 m deep. On the accuracy-cost ladder this bed read drawbar pull within
+    # 0.5 +- 0.6 N and torque 0.18 +- 0.05 N m low of the one-resolution paper bed (flat
+    # MER, slip 0.3; results/two_resolution_beds.md). The forward speed is 5x the paper's,
+    # so that the paper's 0.15 m of travel in the hold takes 3 s, not 15 s; averages over
+    # the last 2 s (0.1 m). The bed is just long enough for that travel.
+    bed: {length: auto, fine_layer: 40 mm, coarse_scale: 2}
+    drive: {forward_speed: 0.05 m/s, rest: 0.2 s, ramp: 0.5 s, hold: 3 s, window: 2 s}
   smoke:
     wheel: {member_scale: 3}
     bed: {width: 0.2 m, length: 0.35 m, depth: 0.035 m, min_diameter: 8 mm, max_diameter: 16 mm, block_side: 0.05 m}

@@ -281,7 +281,7 @@ TEST_CASE("on the committed database the tables read as before: one run per poin
     CHECK(r.torque.std_error == q.column_double(2));
   }
   const auto ladder = campaign::accuracy_cost_rows(db, "accuracy_cost", "default");
-  CHECK(ladder.size() == 20);
+  CHECK(ladder.size() == 22);
   for (const auto& r : ladder) CHECK(r.run_ids == std::vector<std::string>{r.run_id});
 }
 

@@ -52,8 +52,9 @@ TEST_CASE("the paper's studies expand to 63, 7 and 1 runs in every preset", "[st
   CHECK(fine.runs[0].scene.block.min_diameter == 0.006);
   CHECK(fine.runs[0].scene.bed.depth == 0.15);
   CHECK(fine.runs[0].scene.drive.dt == Approx(4.49e-5).epsilon(1e-3));
-  // the accuracy-cost ladder: 8 levels of each of its 2 scenes, and the finest on two two-resolution beds
-  CHECK(load_study(studies("accuracy_cost.yaml")).runs.size() == 20);
+  // the accuracy-cost ladder: 8 levels of each of its 2 scenes, the finest on two
+  // two-resolution beds, and on two more on the flat scene (a thicker layer, a finer base)
+  CHECK(load_study(studies("accuracy_cost.yaml")).runs.size() == 22);
 }
 
 TEST_CASE("the paper preset holds Table 6's values exactly", "[study]") {
