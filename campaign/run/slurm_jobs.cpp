@@ -56,11 +56,12 @@ std::string bed_script(const Study& study, const std::string& key, const SlurmSe
       s.threads);
 }
 
-// The options every job gets; the per-job ones are added by the caller.
+// The options every job gets; the per-job ones are added by the caller. Only run tasks
+// get --signal: they checkpoint on it, while a bed build cannot and would only be cut
+// short by the margin.
 std::vector<std::string> common_args(const SlurmSettings& s, const std::string& name, const std::string& time) {
   std::vector<std::string> a = {"--job-name=" + name, "--cpus-per-task=" + std::to_string(s.threads),
                                 "--ntasks=1", "--time=" + time,
-                                fmt::format("--signal=B:TERM@{}", s.signal_margin),
                                 "--chdir=" + s.work_dir.string(), "--export=ALL", "--kill-on-invalid-dep=yes"};
   if (!s.partition.empty()) a.push_back("--partition=" + s.partition);
   if (!s.account.empty()) a.push_back("--account=" + s.account);
@@ -141,6 +142,7 @@ std::vector<SlurmJobSpec> slurm_jobs(const Study& study, const WorkPlan& plan, c
       a.script = dir / fmt::format("runs.{}.sh", array_count);
       a.script_text = array_script(study, a, ids, s);
       a.args = common_args(s, a.name, a.time);
+      a.args.push_back(fmt::format("--signal=B:TERM@{}", s.signal_margin));
       const std::string throttle = s.max_parallel > 0 ? fmt::format("%{}", s.max_parallel) : "";
       a.args.push_back(fmt::format("--array=0-{}{}", a.runs.size() - 1, throttle));
       // %a -> the task's link to its run folder (slurm_executor.cpp makes them)

@@ -79,6 +79,8 @@ TEST_CASE("slurm jobs: one bed job, arrays split at MaxArraySize waiting on it, 
                                       Contains("'/opt/my bin/campaign' worker run") &&
                                       Contains("export OMP_NUM_THREADS=2") && Contains(study.runs[0].id));
   CHECK_THAT(jobs[0].script_text, Contains("exec '/opt/my bin/campaign' worker bed"));
+  // a bed build cannot checkpoint: no early signal to cut it short
+  CHECK_THAT(campaign::sbatch_command_line(jobs[0], ""), !Contains("--signal"));
 }
 
 TEST_CASE("slurm: the default time limit and SLURM's outputs", "[campaign][slurm_jobs]") {
