@@ -101,12 +101,6 @@ void read_layers(const YamlNode& bed, SceneFile& s) {
   if (s.bed.fine_layer > 0) s.block.base.scale = quantity_or(bed, "coarse_scale", D::kNone, 2.0);
 }
 
-// The block's height (and its top layer's, for two resolutions) from the bed it makes.
-void size_block(SceneFile& s) {
-  s.block.height = terra::required_block_height(s.bed, s.block.max_diameter) * 1.05;
-  if (s.block.base.enabled()) s.block.base.top_height = terra::required_top_height(s.bed, s.block.max_diameter);
-}
-
 void read_bed(const YamlNode& bed, SceneFile& s) {
   bed.check_keys(kBedKeys);
   // defaults: the paper's bed for the experiment (Tables 4-6)
@@ -159,10 +153,10 @@ void read_bed(const YamlNode& bed, SceneFile& s) {
   if (seed < 0) bed.at("seed").fail("key 'bed.seed': " + std::to_string(seed) + " is negative");
   s.block.seed = static_cast<std::uint64_t>(seed);
   read_layers(bed, s);
-  const double block_grains = grain_scale * s.block.base.scale;  // the block holds a few of its largest
-  s.block.side = quantity_or(bed, "block_side", D::kLength, typed(0.025 * block_grains));
+  s.block.side = quantity_or(bed, "block_side", D::kLength,
+                             typed(terra::default_block_side(grain_scale * s.block.base.scale)));
   positive(bed, "block_side", s.block.side);
-  size_block(s);
+  terra::fit_block_to_bed(s.block, s.bed);
 }
 
 void read_drive(const YamlNode& drive, SceneFile& s) {
@@ -294,7 +288,7 @@ SceneFile load_scene(const YamlNode& root) {
   read_drive(section_or_empty("drive"), s);
   if (s.bed.length == 0.0) {
     s.bed.length = auto_bed_length(s);
-    size_block(s);
+    terra::fit_block_to_bed(s.block, s.bed);
   }
   if (const auto sleep = root.find("sleep")) read_sleep(*sleep, s);
   if (const auto outputs = root.find("outputs")) {

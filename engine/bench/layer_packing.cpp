@@ -14,10 +14,10 @@
 #include <fmt/core.h>
 
 #include <algorithm>
-#include <cmath>
 #include <vector>
 
 #include "terra/soil_bed.hpp"
+#include "terra/window_stats.hpp"
 
 namespace {
 
@@ -25,11 +25,8 @@ struct Tally {
   std::vector<double> values;
   void add(double v) { values.push_back(v); }
   [[nodiscard]] std::string describe() const {
-    double mean = 0, var = 0;
-    for (double v : values) mean += v / static_cast<double>(values.size());
-    for (double v : values) var += (v - mean) * (v - mean) / std::max<double>(1.0, static_cast<double>(values.size()) - 1);
-    const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
-    return fmt::format("{:.4f} +- {:.4f} (sd; {:.4f} to {:.4f}, {} seeds)", mean, std::sqrt(var), *lo, *hi,
+    const terra::WindowStats w = terra::window_stats(values);  // stddev NaN for one seed
+    return fmt::format("{:.4f} +- {:.4f} (sd; {:.4f} to {:.4f}, {} seeds)", w.mean, w.stddev, w.min, w.max,
                        values.size());
   }
 };
@@ -60,12 +57,11 @@ int main(int argc, char** argv) {
   Tally top, base, slice, fine_alone, coarse_alone;
   for (int seed = 1; seed <= seeds; ++seed) {
     terra::BlockParams p;
-    p.side = 0.025 * coarse_scale;  // as a scene sets it: three coarse grains across
+    p.side = terra::default_block_side(coarse_scale);  // as a scene sets it
     p.seed = static_cast<std::uint64_t>(seed);
     p.dt = dt;
-    p.height = terra::required_block_height(bed, p.max_diameter) * 1.05;
     p.base.scale = coarse_scale;
-    p.base.top_height = terra::required_top_height(bed, p.max_diameter);
+    terra::fit_block_to_bed(p, bed);
     const terra::LayerFigures l = terra::build_block(p, 1).layers;
     top.add(l.top_solid_fraction);
     base.add(l.base_solid_fraction);

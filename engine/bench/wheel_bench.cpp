@@ -39,13 +39,13 @@ int main(int argc, char** argv) {
   terra::BlockParams block;
   block.min_diameter = 4e-3 * grain_scale;
   block.max_diameter = 8e-3 * grain_scale;
-  block.side = 0.025 * grain_scale;
+  block.side = terra::default_block_side(grain_scale);
   block.dt = 3e-5 * grain_scale;  // 0.45 of the Rayleigh time at every scale
   terra::BedParams bed;
   bed.width = width;
   bed.length = length;
   bed.depth = depth;
-  block.height = terra::required_block_height(bed, block.max_diameter) * 1.05;
+  terra::fit_block_to_bed(block, bed);
   const terra::SoilBed soil = terra::tile_and_carve(terra::build_block(block, threads), bed, block.material, threads);
   const double after_bed = bench::peak_resident_megabytes();
 

@@ -186,6 +186,13 @@ double required_top_height(const BedParams& bed, double max_diameter) {
   return bed.fine_layer + 2.0 * std::abs(bed.profile.amplitude) + max_diameter;
 }
 
+void fit_block_to_bed(BlockParams& block, const BedParams& bed) {
+  block.height = required_block_height(bed, block.max_diameter) * 1.05;
+  if (block.base.enabled()) block.base.top_height = required_top_height(bed, block.max_diameter);
+}
+
+double default_block_side(double largest_grain_scale) { return 0.025 * largest_grain_scale; }
+
 std::string describe_layers(const SoilBed& bed) {
   const LayerFigures& f = bed.figures.layers;
   const double rho = bed.material.density;

@@ -115,6 +115,12 @@ double required_block_height(const BedParams& bed, double max_diameter);
 // plus the profile's peak-to-peak, plus the top grain the carve keeps above the crests
 // (BlockParams::overfill is the margin).
 double required_top_height(const BedParams& bed, double max_diameter);
+// Sizes `block` for `bed` as every scene does: its height (required_block_height, 5 %
+// over) and, on a coarse base, its top layer's (required_top_height).
+void fit_block_to_bed(BlockParams& block, const BedParams& bed);
+// A block's default side: 0.025 m (a few of the paper's largest grains across) times the
+// scale of the block's largest grains (grain scale, times the coarse base's on two resolutions).
+double default_block_side(double largest_grain_scale);
 
 // Mean volume of a grain with diameters uniform in [a, b]: (pi/6) E[d^3], with
 // E[d^3] = (b^4 - a^4) / (4 (b - a)).
