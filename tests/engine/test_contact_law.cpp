@@ -209,23 +209,26 @@ TEST_CASE("the law is similar under scaling: sizes x s give forces x s^2 and tor
   struct Result {
     Vec3 force, torque;
   };
-  const auto evaluate = [&](double s) {
+  const auto evaluate = [&](double s, bool with_floor = true) {
     dem::SceneDesc d = fixtures::soil_scene(law);
     const Vec3 n = Vec3(1, 2, 2) / 3.0;  // j to i
     const Vec3 xj(0, 0, s * 1e-3), xi = xj + s * 4.6e-3 * n;
     d.spheres.push_back({xj, Vec3::Zero(), Vec3::Zero(), s * 2e-3, 0, true});
     d.spheres.push_back({xi, Vec3::Zero(), Vec3(3, -1, 2), s * 3e-3, 0, false});
     // 0.2 mm into the floor
-    d.walls.push_back({"floor", Vec3(0, 0, xi.z() - s * 2.8e-3), Vec3::UnitZ(), 0, Vec3::Zero(), std::nullopt});
+    if (with_floor)
+      d.walls.push_back({"floor", Vec3(0, 0, xi.z() - s * 2.8e-3), Vec3::UnitZ(), 0, Vec3::Zero(), std::nullopt});
     dem::World world(d, 1);
     REQUIRE(world.scene().effects.cohesion);
     REQUIRE(world.scene().effects.rolling);
     const int i = world.state().motion[0] == dem::Motion::kFrozen ? 1 : 0;
     return Result{world.state().force[i], world.state().torque[i]};
   };
-  const Result one = evaluate(1.0);
-  // both contacts act: the floor pushes up, the frozen sphere along n, cohesion pulls back
-  REQUIRE(one.force.x() > 0);
+  const Result one = evaluate(1.0), pair_only = evaluate(1.0, false);
+  // both contacts act: the frozen sphere pushes along n (x > 0) and the floor adds an
+  // upward push (cohesion pulls back on both)
+  REQUIRE(pair_only.force.x() > 0);
+  REQUIRE(one.force.z() > pair_only.force.z() + 1e-3 * one.force.norm());
   REQUIRE(one.torque.norm() > 0);
   for (double s : {2.0, 3.0}) {
     INFO("s = " << s);
