@@ -3,7 +3,7 @@
 # studies/scenes/sleeping/ at bed lengths 0.75, 1.5 and 2.5 m, sleeping off and on (the
 # cost), then 6.7 s on the 2.5 m bed, off and on (the means, on a window three times as
 # long), one thread each, one after another. Prints one row per run from the run logs.
-#   scripts/sleeping_bench.sh [BIN] [WORK]         # runs what has no log yet, then the table
+#   scripts/sleeping_bench.sh [BIN] [WORK]         # runs what has no finished log, then the table
 #   SCENES="rough_0.75m_sleep_on" scripts/sleeping_bench.sh   # a subset
 # BIN defaults to build/release/campaign/campaign (copy it first if you rebuild meanwhile),
 # WORK to build/bench (bed cache, run folders, logs).
@@ -16,7 +16,9 @@ scenes=${SCENES:-$(for l in 0.75 1.5 2.5; do for s in off on; do echo "rough_${l
 mkdir -p "$work/logs"
 for name in $scenes; do
   log=$work/logs/$name.log
-  [ -s "$log" ] && grep -q '^tracking' "$log" && continue
+  # done, or still running (a log gets its second '#' line when its run ends): a table
+  # printed meanwhile must not start the run again; delete a killed run's log to redo it
+  [ -s "$log" ] && { grep -q '^tracking' "$log" || [ "$(grep -c '^# ' "$log")" -lt 2 ]; } && continue
   { echo "# $(date -Is) load: $(uptime)"; } > "$log"
   OMP_NUM_THREADS=1 nice -n 10 "$bin" run-one "$here/studies/scenes/sleeping/$name.yaml" -j 1 \
     --out "$work/runs" --bed-cache "$work/beds" >> "$log" 2>&1 || true
