@@ -106,8 +106,13 @@ of 545,000 spheres and the 93,557-sphere wheel needs about 0.4 GB). The fitted e
 with α = 1 (throughput independent of size, as results/engine_scaling.md measures for the
 bed alone) the paper's rough study would be about 20 % cheaper than projected here.
 
+The rough study's `paper` preset is this ladder's finest level over all 63 points (the
+paper's grains, wheel, depth and dt, the bed as long as the travel, means over two profile
+periods; two of its runs are the ladder's, done); `table6` is Table 6's own scene, a
+2.5 m bed and a 19 s hold: longer windows of the same quantities at about 15 times the cost.
+
 TAIL
-for sp in rough_terrain:fine rough_terrain:paper smooth_slip_sweep:paper wheel_digging:paper; do
+for sp in rough_terrain:fine rough_terrain:paper rough_terrain:table6 smooth_slip_sweep:paper wheel_digging:paper; do
   s=${sp%%:*} p=${sp##*:}
   for j in 2 32; do
     echo '```'

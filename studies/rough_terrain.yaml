@@ -3,20 +3,35 @@
 #   campaign plan studies/rough_terrain.yaml                 # what it would run and cost
 #   campaign run studies/rough_terrain.yaml                  # the default preset
 #   campaign run studies/rough_terrain.yaml --preset smoke   # about a minute
+#   campaign plan studies/rough_terrain.yaml --preset paper  # the paper's grains: ~84 core-hours
 #   campaign export studies/rough_terrain.yaml --table percent-change
 study: rough_terrain
 description: >-
   MER wheel over sinusoidal profiles at slips 0.05, 0.30, 0.55 against flat controls
   (Smith & Peng 2013, Table 6; Figs. 9-13).
 scene:
-  # Table 6 exactly: this is also the paper preset
+  # Table 6 exactly: this is also the table6 preset
   experiment: rough_drive
   wheel: {type: mer, mass: 8.155 kg}
   bed: {width: 0.3 m, length: 2.5 m, depth: 0.15 m, min_diameter: 4 mm, max_diameter: 8 mm}
   drive: {forward_speed: 0.1 m/s, rest: 0.5 s, ramp: 0.5 s, hold: 19 s, dt: 3e-5 s}
 default_preset: default
 presets:
-  paper: {}
+  table6: {}
+  paper:
+    # The paper's grains (4-8 mm), wheel (member_scale 1), bed width and depth (0.15 m)
+    # and dt (0.45 Rayleigh times: 2.99e-5 s against Table 6's 3e-5 s), with the drive
+    # every other preset uses: a bed just long enough for the travel, rest and ramp 0.2 s,
+    # means over exactly two profile periods after 0.3 s of lead-in (the last 2 s of a
+    # 2.3 s hold on flat soil). The soil beyond the wheel's reach and a window longer than
+    # two periods do not change what a run measures; Table 6's 2.5 m bed and 19 s hold
+    # cost 15x as much (table6: ~1,240 core-hours, this: ~84, `campaign plan --preset`).
+    # This is the accuracy-cost ladder's finest level (studies/accuracy_cost.yaml): its
+    # two scenes there are two of these 63 runs, with the same ids, and every other
+    # preset's distance from the paper's grains is measured against them.
+    bed: {width: 0.3 m, length: auto, depth: 0.15 m}
+    drive: {rest: 0.2 s, ramp: 0.2 s, periods: 2, lead_in: 0.3 s, hold: 2.3 s, window: 2 s, dt: ~,
+            dt_fraction: 0.45, slip_tolerance: 0.02}
   fine:
     # What the accuracy-cost ladder (studies/accuracy_cost.yaml, results/accuracy_cost.md)
     # says buys most per hour past the default: grains, members and dt 1.5x the paper's

@@ -44,7 +44,8 @@ TEST_CASE("the paper's studies expand to 63, 7 and 1 runs in every preset", "[st
   }
   const campaign::Study d = load_study(studies("rough_terrain.yaml"));
   CHECK(d.preset == "default");
-  CHECK(d.presets == std::vector<std::string>{"paper", "fine", "default", "smoke"});
+  CHECK(d.presets == std::vector<std::string>{"table6", "paper", "fine", "default", "smoke"});
+  CHECK(load_study(studies("rough_terrain.yaml"), std::string("table6")).runs.size() == 63);
   // fine: the ladder's 1.5x level in the paper's depth (grain_scale and dt_fraction resolved)
   const campaign::Study fine = load_study(studies("rough_terrain.yaml"), std::string("fine"));
   CHECK(fine.runs.size() == 63);
@@ -57,8 +58,8 @@ TEST_CASE("the paper's studies expand to 63, 7 and 1 runs in every preset", "[st
   CHECK(load_study(studies("accuracy_cost.yaml")).runs.size() == 22);
 }
 
-TEST_CASE("the paper preset holds Table 6's values exactly", "[study]") {
-  const campaign::Study s = load_study(studies("rough_terrain.yaml"), std::string("paper"));
+TEST_CASE("the table6 preset holds Table 6's values exactly", "[study]") {
+  const campaign::Study s = load_study(studies("rough_terrain.yaml"), std::string("table6"));
   std::set<double> amplitudes, wavenumbers, slips;
   for (const auto& r : s.runs) {
     amplitudes.insert(r.scene.bed.profile.amplitude);
@@ -76,6 +77,31 @@ TEST_CASE("the paper preset holds Table 6's values exactly", "[study]") {
   CHECK(amplitudes == std::set<double>{0.0, 6.5e-3, 9.75e-3, 13e-3, 16.25e-3, 19.5e-3});
   CHECK(wavenumbers == std::set<double>{0.0, 16.1, 32.2, 48.3, 64.4});
   CHECK(slips == std::set<double>{0.05, 0.30, 0.55});
+}
+
+TEST_CASE("the paper preset is the accuracy-cost ladder's finest level: its two scenes are two of its runs",
+          "[study]") {
+  const campaign::Study paper = load_study(studies("rough_terrain.yaml"), std::string("paper"));
+  std::set<std::string> ids;
+  for (const auto& r : paper.runs) {
+    ids.insert(r.id);
+    CHECK(r.scene.block.min_diameter == 0.004);
+    CHECK(r.scene.block.max_diameter == 0.008);
+    CHECK(r.scene.wheel.member_scale == 1.0);
+    CHECK(r.scene.bed.depth == 0.15);
+    CHECK(r.scene.bed.width == 0.3);
+    CHECK(r.scene.bed.fine_layer == 0.0);
+    CHECK(r.scene.drive.dt == Approx(2.99e-5).epsilon(1e-3));
+  }
+  // the ladder's one-resolution runs at the paper's grains and depth
+  int finest = 0;
+  for (const auto& r : load_study(studies("accuracy_cost.yaml")).runs) {
+    if (r.scene.block.min_diameter != 0.004 || r.scene.bed.depth != 0.15 || r.scene.bed.fine_layer != 0.0) continue;
+    ++finest;
+    INFO("ladder run " << r.id);
+    CHECK(ids.count(r.id) == 1);
+  }
+  CHECK(finest == 2);
 }
 
 TEST_CASE("run ids hash the physics fields and survive a resolved round trip", "[study]") {
