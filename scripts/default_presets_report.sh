@@ -26,7 +26,7 @@ against the paper's size; the accuracy–cost study will say how far they are.
 
 HEAD
 echo '```'
-q "SELECT m.study, COUNT(*) AS runs, SUM(r.status = 'done') AS done, ROUND(SUM(r.wall_seconds) / 60, 1) AS run_minutes, ROUND(MIN(r.wall_seconds)) AS min_s, ROUND(MAX(r.wall_seconds)) AS max_s, MAX(r.soil_particles) AS max_spheres, MAX(r.wheel_members) AS wheel_members, SUM(r.escaped_grains) AS grains_retired FROM study_runs m JOIN runs r ON r.id = m.run_id WHERE m.preset = 'default' GROUP BY m.study ORDER BY m.study"
+q "SELECT m.study, COUNT(*) AS runs, SUM(r.status = 'done') AS done, ROUND(SUM(r.wall_seconds) / 60, 1) AS run_minutes, ROUND(MIN(r.wall_seconds)) AS min_s, ROUND(MAX(r.wall_seconds)) AS max_s, MAX(r.soil_particles) AS max_spheres, MAX(r.wheel_members) AS wheel_members, SUM(r.escaped_grains) AS grains_retired FROM study_runs m JOIN runs r ON r.id = m.run_id WHERE m.preset = 'default' AND m.study IN ('rough_terrain', 'smooth_slip_sweep', 'wheel_digging') GROUP BY m.study ORDER BY m.study"
 echo '```'
 cat <<'TXT'
 

@@ -3,7 +3,7 @@
 // new World of the same scene to continue bit for bit where this one stopped.
 //
 //   dem::Checkpoint c = world.save_checkpoint();
-//   dem::World resumed(desc, threads);  // same description, same thread count
+//   dem::World resumed(desc, threads);  // same description, any thread count
 //   resumed.load_checkpoint(c);         // resumed.step() == world.step(), to the bit
 //
 // Besides the State it holds the neighbour lists' topology exactly as it was: the
@@ -11,7 +11,7 @@
 // positions decide how the next steps sum forces and when they rebuild (positions
 // wrap into a periodic box only at a rebuild, so the rebuild timing shows in the
 // last bits of a periodic run).
-// Bit-identity needs the same thread count on both sides, as any rerun does.
+// The thread count may differ on both sides: no result depends on it (forces.hpp).
 #include <cstdint>
 #include <vector>
 

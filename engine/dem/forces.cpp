@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <limits>
 #include <memory>
 #include <utility>
 
@@ -25,12 +24,6 @@ struct Tally {
   std::vector<int> body_contacts;
   double worst_ratio = 0.0;
   int worst_i = -1, worst_j = -1;
-  // the lowest and highest sphere this thread added a force to: its buffer is zero outside
-  int touched_lo = std::numeric_limits<int>::max(), touched_hi = -1;
-  void touched(int i) {
-    touched_lo = std::min(touched_lo, i);
-    touched_hi = std::max(touched_hi, i);
-  }
   void merge(const Tally& other) {
     contacts += other.contacts;
     if (other.worst_ratio > worst_ratio) {
@@ -66,13 +59,18 @@ static_assert(sizeof(Vec3) == 3 * sizeof(double));
 // chunks are evaluated in whole vectors of the widest target (AVX-512: 8 doubles)
 constexpr int kPadLanes = 8;
 static_assert(PairChunk::kCapacity % kPadLanes == 0);
-// Where the pairs of one block of rows put their forces: the row particle's straight into
-// row_f / row_t (one row, one thread), the partner's into the thread's own buffer.
+// Where the pairs of one block of rows put their forces: straight onto the state, except
+// for a partner that is `gathered` (null: every partner, with `shares`), whose share goes
+// to the pair's place in `shares` and, with `row_f`, whose own row sum waits there too
+// (PartnerShares, forces.hpp).
 struct Sinks {
-  Vec3* buf_f;
-  Vec3* buf_t;
+  Vec3* force;
+  Vec3* torque;
+  PartnerShares* shares;
+  const std::uint8_t* gathered;
   Vec3* row_f;
   Vec3* row_t;
+  bool shared(int j) const { return shares && (!gathered || gathered[j]); }
 };
 
 // The rows of a pair list a thread evaluates: `visit` lists them (null: rows begin..end).
@@ -133,22 +131,26 @@ struct Kernel {
                                     (kPeriodic ? 8u : 0u);
 
   // A touching pair's forces, summed in list order (the order fixes the bits).
-  DEM_KERNEL static void accumulate(const Sinks& s, int i, int j, const law::V3<double>& f,
+  DEM_KERNEL static void accumulate(const Sinks& s, int i, int j, int pair, const law::V3<double>& f,
                                     const law::V3<double>& t_i, const law::V3<double>& t_j, double ratio,
                                     Vec3& fi, Vec3& ti, Tally& tally) {
     add_to(fi, f);
     add_to(ti, t_i);
-    subtract_from(s.buf_f[j], f);
-    add_to(s.buf_t[j], t_j);
-    tally.touched(j);
+    if (s.shared(j)) {
+      s.shares->force[pair] = {f.x, f.y, f.z};
+      s.shares->torque[pair] = {t_j.x, t_j.y, t_j.z};
+    } else {
+      subtract_from(s.force[j], f);
+      add_to(s.torque[j], t_j);
+    }
     tally.note(ratio, i, j);
   }
 
   DEM_KERNEL static void close_row(const Scene& sc, const Sinks& s, int i, const Vec3& fi, const Vec3& ti,
                                    int touching_before, Tally& tally) {
-    s.row_f[i] += fi;
-    s.row_t[i] += ti;
-    if (s.row_f == s.buf_f) tally.touched(i);
+    const bool waits = s.row_f && s.gathered[i];
+    (waits ? s.row_f : s.force)[i] += fi;
+    (waits ? s.row_t : s.torque)[i] += ti;
     if (sc.body[i] >= 0) tally.body_contacts[sc.body[i]] += tally.contacts - touching_before;
   }
 
@@ -166,6 +168,7 @@ struct Kernel {
         const law::V3<double> shift = kPeriodic ? lanes(cv.image_shift[list.image[k]]) : law::V3<double>{0, 0, 0};
         const law::Side<Lanes> sj = cv.side(j);
         const law::PairGeometry<Lanes> g = law::pair_geometry<Lanes, kPeriodic>(si, sj, shift);
+        if (s.shares) s.shares->touching[k] = g.touching;
         if (!g.touching) {
           history[k].setZero();  // the history is dropped when the spheres separate
           continue;
@@ -173,7 +176,7 @@ struct Kernel {
         const law::PairResult<Lanes> res = law::evaluate_pair<Lanes, kCohesion, kRolling, kRestitution>(
             si, sj, g, cv.coefficients(cv.material[i], cv.material[j]), lanes(history[k]), cv.dt, advance);
         history[k] = {res.shear.x, res.shear.y, res.shear.z};
-        accumulate(s, i, j, res.f, res.t_i, res.t_j, res.overlap_ratio, fi, ti, tally);
+        accumulate(s, i, j, k, res.f, res.t_i, res.t_j, res.overlap_ratio, fi, ti, tally);
       }
       close_row(sc, s, i, fi, ti, touching_before, tally);
     }
@@ -206,7 +209,7 @@ struct Kernel {
   // sides copied in and are evaluated. 3: their forces are summed in list order, so the
   // bits are the scalar reference's.
   static int find_touching(const ContactView& cv, const PairList& list, Vec3* __restrict history, RowRange range,
-                           int* __restrict touching) {
+                           int* __restrict touching, std::uint8_t* __restrict touched) {
     const int* __restrict partner = list.partner.data();
     const std::uint8_t* __restrict image = list.image.data();
     int count = 0;
@@ -219,6 +222,7 @@ struct Kernel {
         touching[count] = k;
         count += static_cast<int>(touches);
         keep_if(history[k], touches);  // the history is dropped when the spheres separate
+        if (touched) touched[k] = touches;
       }
     }
     return count;
@@ -254,7 +258,8 @@ struct Kernel {
                           std::vector<int>& touching, Tally& tally) {
     if (range.begin >= range.end) return;
     touching.resize(static_cast<size_t>(list.offsets[range.row(range.end - 1) + 1] - list.offsets[range.row(range.begin)]));
-    const int count = find_touching(cv, list, history, range, touching.data());
+    const int count =
+        find_touching(cv, list, history, range, touching.data(), s.shares ? s.shares->touching.data() : nullptr);
     RowCursor sum(list, range);
     Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
     int touching_before = tally.contacts;
@@ -273,7 +278,7 @@ struct Kernel {
         const int pair = c.pair[e];
         while (pair >= sum.end) close_row_and_next();
         history[pair] = {c.shear[0][e], c.shear[1][e], c.shear[2][e]};
-        accumulate(s, sum.i, list.partner[pair], {c.f[0][e], c.f[1][e], c.f[2][e]},
+        accumulate(s, sum.i, list.partner[pair], pair, {c.f[0][e], c.f[1][e], c.f[2][e]},
                    {c.t_i[0][e], c.t_i[1][e], c.t_i[2][e]}, {c.t_j[0][e], c.t_j[1][e], c.t_j[2][e]},
                    c.overlap_ratio[e], fi, ti, tally);
       }
@@ -282,17 +287,20 @@ struct Kernel {
   }
 
   // Plane walls against every free sphere (the evaluator's wall contact: R* = R, m* = m).
-  static void walls(const Scene& sc, State& st, bool advance, int threads, std::vector<Tally>& tallies) {
+  // A wall's push is summed over its spheres in index order, whatever the thread count:
+  // each thread keeps its block's (static schedule: contiguous, in thread order).
+  static void walls(const Scene& sc, State& st, bool advance, int threads, std::vector<Tally>& tallies,
+                    std::vector<std::vector<double>>& push) {
     const int n = sc.sphere_count;
+    push.resize(threads);
     for (size_t w = 0; w < sc.walls.size(); ++w) {
       const Scene::Wall& wall = sc.walls[w];
       WallState& ws = st.walls[w];
       const law::V3<double> point = lanes(ws.point), normal = lanes(wall.normal), velocity = lanes(ws.velocity);
-      std::vector<double> push(threads, 0.0);
 #pragma omp parallel num_threads(threads)
       {
-        const int t = omp_get_thread_num();
-        double pushed = 0.0;
+        std::vector<double>& pushed = push[omp_get_thread_num()];
+        pushed.clear();
         Tally local;  // thread-local: no false sharing in the loop
         const ContactView cv(sc, st, PeriodicWrap{});
         Vec3* history = st.history.walls.data() + w * n;
@@ -311,14 +319,24 @@ struct Kernel {
           add_to(st.force[i], res.f);
           add_to(st.torque[i], res.t_lever);
           if constexpr (kRolling) add_to(st.torque[i], res.t_roll);
-          pushed += res.f_n;
+          pushed.push_back(res.f_n);
           local.note(res.overlap_ratio, i, -1 - static_cast<int>(w));
         }
-        push[t] = pushed;
-        tallies[t].merge(local);
+        tallies[omp_get_thread_num()].merge(local);
       }
       ws.normal_force = 0.0;
-      for (double f : push) ws.normal_force += f;
+      for (const std::vector<double>& part : push)
+        for (double f : part) ws.normal_force += f;
+    }
+  }
+
+  // A sphere's partner shares, added in list order (PairList::incoming).
+  static void gather_shares(const PairList& list, const PartnerShares& shares, int k, Vec3& f, Vec3& t) {
+    for (int q = list.incoming_offsets[k]; q < list.incoming_offsets[k + 1]; ++q) {
+      const int pair = list.incoming[q];
+      if (!shares.touching[pair]) continue;
+      f -= shares.force[pair];
+      t += shares.torque[pair];
     }
   }
 
@@ -328,20 +346,46 @@ struct Kernel {
     const bool vector = sc.numerics.contact_kernel == ContactKernel::kVector;
     std::vector<Tally> tallies(threads);
     for (Tally& tl : tallies) tl.body_contacts.assign(sc.bodies.size(), 0);
-    if (static_cast<int>(work.thread_force.size()) < threads - 1) {
-      work.thread_force.resize(threads - 1);
-      work.thread_torque.resize(threads - 1);
+    const PairList& spheres = nb.sphere_pairs;
+    const PairList& members = nb.member_pairs;
+    // one thread adds every share where it goes; more gather some (PartnerShares)
+    const bool shared = threads > 1;
+    if (shared) {
+      work.sphere_shares.fit(spheres.partner.size());
+      work.member_shares.fit(members.partner.size());
+      work.gathered.resize(n);
+      if (static_cast<int>(work.row_force.size()) != n) {
+        work.row_force.assign(n, Vec3::Zero());
+        work.row_torque.assign(n, Vec3::Zero());
+      }
     }
     while (vector && static_cast<int>(work.chunks.size()) < threads) work.chunks.push_back(std::make_unique<PairChunk>());
     if (vector && static_cast<int>(work.touching.size()) < threads) work.touching.resize(threads);
-    const PairList& spheres = nb.sphere_pairs;
-    const PairList& members = nb.member_pairs;
     const int* active = nb.active_spheres.data();
     const int active_count = static_cast<int>(nb.active_spheres.size());
+    Vec3* force = st.force.data();
+    Vec3* torque = st.torque.data();
+    const Sinks sphere_sinks =
+        shared ? Sinks{force, torque, &work.sphere_shares, work.gathered.data(), work.row_force.data(), work.row_torque.data()}
+               : Sinks{force, torque, nullptr, nullptr, nullptr, nullptr};
+    // member rows are shared by rows, not by spheres: every sphere's share is gathered
+    const Sinks member_sinks = {force, torque, shared ? &work.member_shares : nullptr, nullptr, nullptr, nullptr};
 #pragma omp parallel num_threads(threads)
     {
       const int t = omp_get_thread_num();
       const int nt = omp_get_num_threads();
+      // contiguous blocks of rows per thread
+      auto block = [&](int rows, int& b, int& e) {
+        b = static_cast<int>(static_cast<std::int64_t>(rows) * t / nt);
+        e = static_cast<int>(static_cast<std::int64_t>(rows) * (t + 1) / nt);
+      };
+      int b, e;
+      if (shared) {
+        // a sphere row's partners follow it, so a sphere some earlier block's row adds to
+        // is the one another thread adds to (sphere row r is sphere r)
+        block(spheres.rows(), b, e);
+        for (int j = b; j < e; ++j) work.gathered[j] = spheres.first_incoming_row[j] < b;
+      }
       // clear: gravity on free spheres, zero elsewhere; members of the member rows. Only
       // the active spheres: the others take no force until the next build (neighbors.hpp)
 #pragma omp for schedule(static)
@@ -355,26 +399,6 @@ struct Kernel {
         st.force[members.row_particle[r]].setZero();
         st.torque[members.row_particle[r]].setZero();
       }
-      Vec3* buf_f = st.force.data();
-      Vec3* buf_t = st.torque.data();
-      if (t > 0) {
-        // zero at first, and the fold below zeroes what it takes
-        auto& bf = work.thread_force[t - 1];
-        auto& bt = work.thread_torque[t - 1];
-        if (static_cast<int>(bf.size()) != n) {
-          bf.assign(n, Vec3::Zero());
-          bt.assign(n, Vec3::Zero());
-        }
-        buf_f = bf.data();
-        buf_t = bt.data();
-      }
-#pragma omp barrier
-      // contiguous blocks of rows per thread: same split for the same thread count
-      auto block = [&](int rows, int& b, int& e) {
-        b = static_cast<int>(static_cast<std::int64_t>(rows) * t / nt);
-        e = static_cast<int>(static_cast<std::int64_t>(rows) * (t + 1) / nt);
-      };
-      int b, e;
       Tally local = tallies[t];  // a thread-local copy: no false sharing in the loop
       const ContactView cv(sc, st, nb.wrap);
       auto rows = [&](const PairList& list, std::vector<Vec3>& history, const double* uniform, const Sinks& sinks,
@@ -398,38 +422,37 @@ struct Kernel {
       const int busy_b = static_cast<int>(std::lower_bound(busy.begin(), busy.end(), b) - busy.begin());
       const int busy_e = static_cast<int>(std::lower_bound(busy.begin(), busy.end(), e) - busy.begin());
       const int soil = sc.uniform_sphere_material;
-      rows(spheres, st.history.sphere_pairs, uniform(soil, soil), {buf_f, buf_t, buf_f, buf_t},
-           {busy.data(), busy_b, busy_e});
+      rows(spheres, st.history.sphere_pairs, uniform(soil, soil), sphere_sinks, {busy.data(), busy_b, busy_e});
       block(members.rows(), b, e);
-      rows(members, st.history.member_pairs, uniform(sc.uniform_member_material, soil),
-           {buf_f, buf_t, st.force.data(), st.torque.data()}, {nullptr, b, e});
+      rows(members, st.history.member_pairs, uniform(sc.uniform_member_material, soil), member_sinks,
+           {nullptr, b, e});
       tallies[t] = std::move(local);
+      if (shared) {
 #pragma omp barrier
-      // fold the other threads' buffers into the state, in thread order (partners of
-      // listed pairs are all active spheres), where they can hold anything: a buffer entry
-      // no pair touched is +0, and adding +0 changes no force (none is -0: every sum
-      // starts from m g or zero, and a sum that cancels rounds to +0)
-      if (nt > 1) {
-        int lo = std::numeric_limits<int>::max(), hi = -1;
-        for (int k = 1; k < nt; ++k) {
-          lo = std::min(lo, tallies[k].touched_lo);
-          hi = std::max(hi, tallies[k].touched_hi);
-        }
-        const int a_begin = static_cast<int>(std::lower_bound(active, active + active_count, lo) - active);
-        const int a_end = static_cast<int>(std::upper_bound(active, active + active_count, hi) - active);
-#pragma omp for schedule(static)
-        for (int a = a_begin; a < a_end; ++a) {
-          const int i = active[a];
-          for (int k = 0; k < nt - 1; ++k) {
-            st.force[i] += work.thread_force[k][i];
-            st.torque[i] += work.thread_torque[k][i];
-            work.thread_force[k][i].setZero();
-            work.thread_torque[k][i].setZero();
+        // each sphere's force as one thread sums it: gravity, the shares of the sphere
+        // rows it is the partner of (all before its own row: partners follow their row),
+        // its own row, then the member rows'. A row sum no pair touched is +0, and adding
+        // +0 changes no force (none is -0: every sum starts from m g or zero, and a sum
+        // that cancels rounds to +0).
+        // (this thread's block of spheres: the others have no pairs)
+        block(spheres.rows(), b, e);
+        const int* member_in = members.incoming_offsets.data();
+        for (int k = b; k < e; ++k) {
+          if (!work.gathered[k] && member_in[k] == member_in[k + 1]) continue;
+          Vec3& f = force[k];
+          Vec3& t_k = torque[k];
+          if (work.gathered[k]) {
+            gather_shares(spheres, work.sphere_shares, k, f, t_k);
+            f += work.row_force[k];
+            t_k += work.row_torque[k];
+            work.row_force[k].setZero();
+            work.row_torque[k].setZero();
           }
+          gather_shares(members, work.member_shares, k, f, t_k);
         }
       }
     }
-    if (!sc.walls.empty()) walls(sc, st, advance, threads, tallies);
+    if (!sc.walls.empty()) walls(sc, st, advance, threads, tallies, work.wall_push);
     ContactSummary summary;
     summary.body_contacts.assign(sc.bodies.size(), 0);
     for (const Tally& tl : tallies) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "dem/bodies.hpp"
@@ -161,12 +162,22 @@ PairList unflatten(const CheckpointPairs& pairs, size_t history_size, int first,
 
 }  // namespace
 
-void PairList::index_pairs() {
+void PairList::index_pairs(int spheres) {
   pair_particle.resize(partner.size());
   for (int r = 0; r < rows(); ++r)
     std::fill(pair_particle.begin() + offsets[r], pair_particle.begin() + offsets[r + 1], row_particle[r]);
   image_offset.resize(image.size());
   for (size_t k = 0; k < image.size(); ++k) image_offset[k] = 3 * image[k];
+  // a counting sort of the pairs by partner, stable: each partner's pairs stay in list order
+  incoming_offsets.assign(static_cast<size_t>(spheres) + 1, 0);
+  for (const int j : partner) ++incoming_offsets[static_cast<size_t>(j) + 1];
+  for (int j = 0; j < spheres; ++j) incoming_offsets[j + 1] += incoming_offsets[j];
+  incoming.resize(partner.size());
+  std::vector<int> next(incoming_offsets.begin(), incoming_offsets.end() - 1);
+  for (int k = 0; k < pair_count(); ++k) incoming[next[partner[k]]++] = k;
+  first_incoming_row.assign(static_cast<size_t>(spheres), std::numeric_limits<int>::max());
+  for (int j = 0; j < spheres; ++j)
+    if (incoming_offsets[j + 1] > incoming_offsets[j]) first_incoming_row[j] = pair_particle[incoming[incoming_offsets[j]]];
 }
 
 void NeighborSearch::init(const Scene& scene) {
@@ -350,7 +361,7 @@ void NeighborSearch::build(const Scene& scene, State& state, int threads) {
   insert_held_rows(held_rows, spheres);
   state.history.sphere_pairs = carry_history(sphere_pairs, state.history.sphere_pairs, spheres, threads);
   assign_images(spheres, state, wrap, threads);
-  spheres.index_pairs();
+  spheres.index_pairs(n);
   sphere_pairs = std::move(spheres);
 
   // members: move all to their body's pose, keep those with a sphere within reach
@@ -376,7 +387,7 @@ void NeighborSearch::build(const Scene& scene, State& state, int threads) {
   drop_empty_rows(member_list);
   state.history.member_pairs = carry_history(member_pairs, state.history.member_pairs, member_list, threads);
   assign_images(member_list, state, wrap, threads);
-  member_list.index_pairs();
+  member_list.index_pairs(n);
   member_pairs = std::move(member_list);
   collect_active_members(scene);
   collect_active_spheres(scene, state);
@@ -460,8 +471,8 @@ void NeighborSearch::restore(const Scene& scene, const Checkpoint& c) {
   PairList spheres = unflatten(c.sphere_pairs, history.sphere_pairs.size(), 0, n, true, n, "sphere-sphere");
   PairList members =
       unflatten(c.member_pairs, history.member_pairs.size(), n, scene.particle_count(), false, n, "member-sphere");
-  spheres.index_pairs();
-  members.index_pairs();
+  spheres.index_pairs(n);
+  members.index_pairs(n);
   sphere_pairs = std::move(spheres);
   member_pairs = std::move(members);
   collect_active_members(scene);

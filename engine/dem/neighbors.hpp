@@ -28,7 +28,13 @@ struct PairList {
   // row particle of every pair, and 3 * image (the first component of its shift)
   std::vector<int> pair_particle;
   std::vector<int> image_offset;
-  void index_pairs();
+  // [sphere + 1], [pair] and [sphere], derived too, for threads that share a step's
+  // forces (forces.hpp, PartnerShares): the pairs each sphere is the partner of, in list
+  // order, and the row particle of the first (INT_MAX for none)
+  std::vector<int> incoming_offsets;
+  std::vector<int> incoming;
+  std::vector<int> first_incoming_row;
+  void index_pairs(int spheres);
 
   int rows() const { return static_cast<int>(row_particle.size()); }
   int pair_count() const { return static_cast<int>(partner.size()); }

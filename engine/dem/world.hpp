@@ -63,7 +63,7 @@ class World {
   std::optional<EnergyReport> energy() const;
 
   // Everything stepping changes (dem/checkpoint.hpp). A World of the same scene
-  // description and thread count that loads it steps on bit for bit as this one
+  // description (at any thread count) that loads it steps on bit for bit as this one
   // would. Loading replaces the state (what each sphere does included: retired and
   // sleeping spheres come and go with it) and the lists; it neither calls the
   // controller nor recomputes forces. Throws SceneError when the checkpoint is of

@@ -54,10 +54,10 @@ dem::SceneDesc busy_scene() {
   return d;
 }
 
-// A World of the scene on one thread, with controllers on the clump's sinking and
-// its spin about y (functions of the state only).
-dem::World controlled(const dem::SceneDesc& d) {
-  dem::World world(d, 1);
+// A World of the scene (on one thread unless told), with controllers on the clump's
+// sinking and its spin about y (functions of the state only).
+dem::World controlled(const dem::SceneDesc& d, int threads = 1) {
+  dem::World world(d, threads);
   world.set_controller([](const dem::Scene&, dem::State& st) {
     dem::BodyState& b = st.bodies[0];
     b.external_force = Vec3(0, 0, -0.2 - 2.0 * b.velocity.z());  // pressed in, not bouncing
@@ -97,6 +97,12 @@ TEST_CASE("a World that loads a checkpoint ends bit-identical to one that never 
   CHECK(resumed.state_hash() == expected);
   CHECK(resumed.state().walls[0].filtered_force == straight.state().walls[0].filtered_force);
   CHECK(resumed.state().bodies[0].force == straight.state().bodies[0].force);
+
+  // on another thread count (a cluster node's): the same bits
+  dem::World two = controlled(desc, 2);
+  two.load_checkpoint(half);
+  REQUIRE(two.run(kSteps / 2).ok());
+  CHECK(two.state_hash() == expected);
 
   SECTION("a World that ran past the checkpoint goes back to it, retired spheres revived") {
     straight.load_checkpoint(half);

@@ -1,19 +1,20 @@
-// Determinism (same scene, seed and thread count: bit-identical state) and the
+// Determinism (same scene and seed, at any thread count: bit-identical state) and the
 // long-run stability of a settled bed with the paper's nearly undamped material.
 #include <catch2/catch.hpp>
 
 #include "dem/world.hpp"
 #include "pour.hpp"
 
-TEST_CASE("same scene, same seed, same thread count: bit-identical state", "[engine][determinism]") {
-  for (int threads : {1, 2}) {
-    const dem::SceneDesc d = fixtures::poured_block(/*seed=*/11, /*layers=*/4);
-    dem::World a(d, threads), b(d, threads);
-    REQUIRE(a.run(3000).ok());
-    REQUIRE(b.run(3000).ok());
+TEST_CASE("same scene, same seed, any thread count: bit-identical state", "[engine][determinism]") {
+  const dem::SceneDesc desc = fixtures::poured_block(/*seed=*/11, /*layers=*/4);
+  dem::World reference(desc, 1);
+  REQUIRE(reference.run(3000).ok());
+  CHECK(reference.neighbors().builds > 1);  // the run crossed list rebuilds
+  for (int threads : {1, 2, 3, 4}) {
+    dem::World w(desc, threads);
+    REQUIRE(w.run(3000).ok());
     INFO("threads = " << threads);
-    CHECK(a.state_hash() == b.state_hash());
-    CHECK(a.neighbors().builds > 1);  // the run crossed list rebuilds
+    CHECK(w.state_hash() == reference.state_hash());
   }
   // a different seed really is a different state (the hash sees the difference)
   dem::World c(fixtures::poured_block(12, 4), 1), d(fixtures::poured_block(11, 4), 1);

@@ -90,7 +90,9 @@ dem::ContactLaw paper_soil_law() { return terra::paper_soil_soil_law(); }
 void Outcome::judge() {
   const auto fail = [this](const std::string& what) { violations.push_back(what); };
   if (!ran && !refused()) fail("a guard stopped it: " + failure);
-  if (!(worst_overlap < overlap_guard)) fail("overlap " + fmt(worst_overlap) + " of the radius reached the guard " + fmt(overlap_guard));
+  // (an allowed stop by the overlap guard reached it by definition)
+  const bool overlap_refused = refused() && stopped_by == dem::Check::kExcessiveOverlap;
+  if (!overlap_refused && !(worst_overlap < overlap_guard)) fail("overlap " + fmt(worst_overlap) + " of the radius reached the guard " + fmt(overlap_guard));
   if (!(worst_residual <= tolerance))
     fail("the ledger's residual " + fmt(worst_residual) + " J exceeds its tolerance " + fmt(tolerance) + " J");
   if (conservative && !(energy_gain <= tolerance))
@@ -189,9 +191,11 @@ Outcome grazing_impact(const Impact& im) {
 }
 
 Outcome wheel_case(const std::string& name, const terra::SoilBed& bed, const terra::WheelSpec& wheel,
-                   terra::WheelTestParams p, int threads, const std::filesystem::path& series) {
+                   terra::WheelTestParams p, int threads, const std::filesystem::path& series,
+                   dem::Check refusal_allowed) {
   Outcome out;
   out.name = name;
+  out.refusal_allowed = refusal_allowed;
   p.energy_ledger = true;
   terra::WheelTestOutputs outputs;
   outputs.series = series;
@@ -200,7 +204,10 @@ Outcome wheel_case(const std::string& name, const terra::SoilBed& bed, const ter
   out.worst_overlap = r.worst_overlap_ratio;
   out.overlap_guard = dem::Numerics{}.max_overlap_fraction;  // the wheel scene's guard
   out.ran = r.status.ok();
-  if (!out.ran) out.failure = r.status.message;
+  if (!out.ran) {
+    out.failure = r.status.message;
+    out.stopped_by = r.status.failed;
+  }
   const terra::TimeSeries s = terra::read_time_series(series);
   const std::vector<double>& residual = s.column("energy_residual");
   const std::vector<double>& normal = s.column("energy_elastic_normal");

@@ -84,8 +84,10 @@ Outcome grazing_impact(const Impact& impact);
 // digging in): the run of terra::run_wheel_test with the ledger on, its series (written
 // to `series`, read back) watched at every sample. The controllers and the retiring of
 // thrown grains make it open: the balance is checked, energy gain is not.
+// `refusal_allowed`: the guard whose stop is a right answer (Outcome), none by default.
 Outcome wheel_case(const std::string& name, const terra::SoilBed& bed, const terra::WheelSpec& wheel,
-                   terra::WheelTestParams params, int threads, const std::filesystem::path& series);
+                   terra::WheelTestParams params, int threads, const std::filesystem::path& series,
+                   dem::Check refusal_allowed = dem::Check::kNone);
 
 // 3. A poured block at `fraction` of the allowed Rayleigh step with the paper's near-zero
 // damping, settled as the soil-bed procedure settles (terra/settle.hpp: at the plateau of

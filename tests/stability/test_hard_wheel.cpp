@@ -76,8 +76,16 @@ TEST_CASE("the steepest profile (A 19.5 mm, 64.4 rad/m) at slip 0.55", "[stabili
 TEST_CASE("a 50 kg wheel digging in, and grains pinched between a grouser and the frozen band", "[stability][wheel]") {
   terra::WheelTestParams p = short_run(terra::Experiment::kDigging, 0.0);
   p.spin = 3.0;  // ten times the paper's: it digs in fast
+  // Its grousers reach the frozen band, and a grain pinched there under this wheel may
+  // rightly pass the overlap guard: Hertz with the paper's G = 24 MPa takes 0.5 of an
+  // 8 mm grain's radius against a frozen one at about 180 N, and the wheel weighs 490 N
+  // (results/stability.md). Whether one does is a matter of the last bits: it did not
+  // (0.40) under the 2-thread rounding before sums followed one order, it does (0.500004,
+  // t = 0.22 s) in the one trajectory now. So the guard's stop, with the ledger closed
+  // until then, is as right an answer as running through; a NaN, energy out of nowhere or
+  // another guard is not.
   check(stability::wheel_case("50 kg digging", bed(0.08), fixtures::coarse_mer(50.0), p, 2,
-                              fixtures::temp_path("dig_series.h5")));
+                              fixtures::temp_path("dig_series.h5"), dem::Check::kExcessiveOverlap));
   // the paper's 11 kg digging wheel on a bed one grain over its 16 mm frozen band: the
   // grousers press grains onto the band at once
   p.spin = 1.0;

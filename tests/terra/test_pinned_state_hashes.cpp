@@ -1,7 +1,7 @@
 // Pinned state hashes: small scenes that between them exercise every path of the step
 // loop (cohesion, rolling, both damping forms, plane walls and a servoed lid, periodic
 // images, frozen partners, retired spheres, clumps with locked axes, sleeping soil, the
-// wheel drive, one and two threads), stepped and hashed (World::state_hash: positions,
+// wheel drive), stepped and hashed (World::state_hash: positions,
 // velocities, spins, bodies, walls, every tangential history).
 //
 // A change to the engine that should not alter results (a faster kernel, a new memory
@@ -9,6 +9,10 @@
 // ids and metrics committed in results/campaign.db valid. A change of physics changes
 // them, and must change the run ids too (dem::kEngineVersion); then, and only then, are
 // the pins updated, in the same commit, saying why.
+//
+// Each hash holds at one, two and three threads: threads share the pairs of a step but
+// every force is summed in one order (forces.hpp, PartnerShares), so a result does not
+// depend on the thread count, and a bed or run made on a laptop is the one a cluster makes.
 //
 // The hashes are of the portable release build with Debian 12's GCC (the CI machine's):
 // another compiler or -march=native may round differently in the last bit.
@@ -122,20 +126,21 @@ std::string wheel_hash(const terra::SoilBed& bed, terra::WheelTestParams p, int 
 
 }  // namespace
 
-TEST_CASE("pinned state hashes of the engine's scenes", "[terra][pinned]") {
+TEST_CASE("pinned state hashes of the engine's scenes, at any thread count", "[terra][pinned]") {
   INFO("vectorised evaluator on " << dem::simd_target_name());
-  for (const auto& [threads, kernel] : {std::pair{1, kKernels[0]}, {2, kKernels[0]}, {1, kKernels[1]}, {2, kKernels[1]}}) {
-    INFO("threads = " << threads << ", kernel " << (kernel == dem::ContactKernel::kVector ? "vector" : "scalar"));
-    const bool one = threads == 1;
-    CHECK(stepped_hash(cohesive_pour(), threads, 3000, kernel) == (one ? "eb2202a042940a13" : "eb2202a042940a13"));
-    CHECK(stepped_hash(restitution_pour_on_frozen(), threads, 3000, kernel) == (one ? "62bf47ce228fdab9" : "62bf47ce228fdab9"));
-    CHECK(stepped_hash(clump_on_pour(), threads, 3000, kernel) == (one ? "eb25cb11a63b9380" : "685cf6f95baab0ff"));
-    CHECK(stepped_hash(servoed_lid(), threads, 2000, kernel) == (one ? "3f2f04bce822d277" : "cac0a92604abf573"));
-    CHECK(stepped_hash(thrown_out(), threads, 2000, kernel) == (one ? "49a7512bc52c5863" : "49a7512bc52c5863"));
-  }
+  for (const dem::ContactKernel kernel : kKernels)
+    for (const int threads : {1, 2, 3}) {
+      INFO("threads = " << threads << ", kernel " << (kernel == dem::ContactKernel::kVector ? "vector" : "scalar"));
+      CHECK(stepped_hash(cohesive_pour(), threads, 3000, kernel) == "eb2202a042940a13");
+      CHECK(stepped_hash(restitution_pour_on_frozen(), threads, 3000, kernel) == "62bf47ce228fdab9");
+      CHECK(stepped_hash(clump_on_pour(), threads, 3000, kernel) == "eb25cb11a63b9380");
+      CHECK(stepped_hash(servoed_lid(), threads, 2000, kernel) == "3f2f04bce822d277");
+      CHECK(stepped_hash(thrown_out(), threads, 2000, kernel) == "49a7512bc52c5863");
+    }
 }
 
-TEST_CASE("pinned state hashes of the wheel drive, with and without sleeping soil", "[terra][pinned]") {
+TEST_CASE("pinned state hashes of the wheel drive, with and without sleeping soil, at any thread count",
+          "[terra][pinned]") {
   const terra::SoilBed flat = fixtures::bed();
   const terra::SoilBed rough = fixtures::bed({0.01, 32.2, 0.0});
   terra::WheelTestParams asleep = short_drive(0.3);
@@ -143,11 +148,11 @@ TEST_CASE("pinned state hashes of the wheel drive, with and without sleeping soi
   asleep.min_periods = 0;  // a short window inside one period
   asleep.sleeping.enabled = true;
   asleep.sleeping.settled_start = true;
-  for (const dem::ContactKernel kernel : kKernels) {
-    INFO("kernel " << (kernel == dem::ContactKernel::kVector ? "vector" : "scalar"));
-    CHECK(wheel_hash(flat, short_drive(0.3), 1, kernel) == "28a07d92e9980c6b");
-    CHECK(wheel_hash(flat, short_drive(0.05), 2, kernel) == "f6abd08a0445acd4");
-    CHECK(wheel_hash(rough, asleep, 1, kernel) == "ff295a61cb14946d");
-    CHECK(wheel_hash(rough, asleep, 2, kernel) == "9f846cba68e68813");
-  }
+  for (const dem::ContactKernel kernel : kKernels)
+    for (const int threads : {1, 2}) {
+      INFO("threads = " << threads << ", kernel " << (kernel == dem::ContactKernel::kVector ? "vector" : "scalar"));
+      CHECK(wheel_hash(flat, short_drive(0.3), threads, kernel) == "28a07d92e9980c6b");
+      CHECK(wheel_hash(flat, short_drive(0.05), threads, kernel) == "0b0ac2723002ec96");
+      CHECK(wheel_hash(rough, asleep, threads, kernel) == "ff295a61cb14946d");
+    }
 }
