@@ -93,13 +93,15 @@ std::vector<SlurmJobSpec> slurm_jobs(const Study& study, const WorkPlan& plan, c
                                      std::optional<int> partition_max_minutes, const std::string& stamp) {
   const std::filesystem::path dir = s.work_dir / "slurm" / fmt::format("{}.{}.{}", study.name, study.preset, stamp);
   const std::string prefix = fmt::format("ws.{}.{}", study.name, study.preset);
-  const auto time_for = [&](double wall, std::string& rule) {
+  // margin: the seconds a job keeps after its --signal (none for a bed job, which gets none)
+  const auto time_for = [&](double wall, int margin, std::string& rule) {
     if (!s.time.empty()) {
       rule = "--time as given";
       return s.time;
     }
-    const int minutes = default_time_minutes(wall, s.signal_margin, partition_max_minutes);
-    rule = fmt::format("max(15 min, 2 x {:.1f} min estimated) + {} s signal margin{}", wall / 60, s.signal_margin,
+    const int minutes = default_time_minutes(wall, margin, partition_max_minutes);
+    rule = fmt::format("max(15 min, 2 x {:.1f} min estimated){}{}", wall / 60,
+                       margin > 0 ? fmt::format(" + {} s signal margin", margin) : "",
                        partition_max_minutes ? fmt::format(", at most the partition's {} min", *partition_max_minutes)
                                              : "");
     return std::to_string(minutes);
@@ -115,7 +117,7 @@ std::vector<SlurmJobSpec> slurm_jobs(const Study& study, const WorkPlan& plan, c
       b.runs = {bed.builder};
       b.name = prefix + ".bed." + bed.key.substr(0, 8);
       // the slowest build per sphere in the database, at this bed's spheres
-      b.time = time_for(model.bed_seconds_per_sphere * estimated_spheres(study.runs[bed.builder].scene), b.time_rule);
+      b.time = time_for(model.bed_seconds_per_sphere * estimated_spheres(study.runs[bed.builder].scene), 0, b.time_rule);
       b.script = dir / ("bed." + bed.key.substr(0, 8) + ".sh");
       b.script_text = bed_script(study, bed.key, s);
       b.args = common_args(s, b.name, b.time);
@@ -138,7 +140,7 @@ std::vector<SlurmJobSpec> slurm_jobs(const Study& study, const WorkPlan& plan, c
         longest = std::max(longest, model.core_seconds(study.runs[i].scene) / s.threads);
         ids.push_back(study.runs[i].id);
       }
-      a.time = time_for(longest, a.time_rule);
+      a.time = time_for(longest, s.signal_margin, a.time_rule);
       a.script = dir / fmt::format("runs.{}.sh", array_count);
       a.script_text = array_script(study, a, ids, s);
       a.args = common_args(s, a.name, a.time);

@@ -79,8 +79,12 @@ TEST_CASE("slurm jobs: one bed job, arrays split at MaxArraySize waiting on it, 
                                       Contains("'/opt/my bin/campaign' worker run") &&
                                       Contains("export OMP_NUM_THREADS=2") && Contains(study.runs[0].id));
   CHECK_THAT(jobs[0].script_text, Contains("exec '/opt/my bin/campaign' worker bed"));
-  // a bed build cannot checkpoint: no early signal to cut it short
+  // a bed build cannot checkpoint: no early signal to cut it short, and no margin for one
   CHECK_THAT(campaign::sbatch_command_line(jobs[0], ""), !Contains("--signal"));
+  CHECK_THAT(jobs[0].time_rule, !Contains("signal margin"));
+  CHECK(jobs[0].time == "15");  // the floor: no bed in the database to estimate from
+  CHECK_THAT(jobs[1].time_rule, Contains("+ 300 s signal margin"));
+  CHECK(jobs[1].time == "20");
 }
 
 TEST_CASE("slurm: the default time limit and SLURM's outputs", "[campaign][slurm_jobs]") {
