@@ -297,10 +297,10 @@ struct Kernel {
       const Scene::Wall& wall = sc.walls[w];
       WallState& ws = st.walls[w];
       const law::V3<double> point = lanes(ws.point), normal = lanes(wall.normal), velocity = lanes(ws.velocity);
+      for (std::vector<double>& part : push) part.clear();  // a smaller team (OMP_DYNAMIC) leaves none stale
 #pragma omp parallel num_threads(threads)
       {
         std::vector<double>& pushed = push[omp_get_thread_num()];
-        pushed.clear();
         Tally local;  // thread-local: no false sharing in the loop
         const ContactView cv(sc, st, PeriodicWrap{});
         Vec3* history = st.history.walls.data() + w * n;
