@@ -379,12 +379,13 @@ struct Kernel {
         b = static_cast<int>(static_cast<std::int64_t>(rows) * t / nt);
         e = static_cast<int>(static_cast<std::int64_t>(rows) * (t + 1) / nt);
       };
-      int b, e;
+      // this thread's sphere rows, which are its spheres too (sphere row r is sphere r)
+      int sphere_b, sphere_e;
+      block(spheres.rows(), sphere_b, sphere_e);
       if (shared) {
         // a sphere row's partners follow it, so a sphere some earlier block's row adds to
-        // is the one another thread adds to (sphere row r is sphere r)
-        block(spheres.rows(), b, e);
-        for (int j = b; j < e; ++j) work.gathered[j] = spheres.first_incoming_row[j] < b;
+        // is the one another thread adds to
+        for (int j = sphere_b; j < sphere_e; ++j) work.gathered[j] = spheres.first_incoming_row[j] < sphere_b;
       }
       // clear: gravity on free spheres, zero elsewhere; members of the member rows. Only
       // the active spheres: the others take no force until the next build (neighbors.hpp)
@@ -415,17 +416,17 @@ struct Kernel {
         const bool one = row_material >= 0 && partner_material >= 0;
         return one ? &cv.pairs[cv.coefficient_index(row_material, partner_material)].kn : nullptr;
       };
-      block(spheres.rows(), b, e);
       // the same split of rows as over all of them, visiting only the rows with partners
       // (a bed mostly held has mostly empty rows)
       const std::vector<int>& busy = nb.busy_sphere_rows;
-      const int busy_b = static_cast<int>(std::lower_bound(busy.begin(), busy.end(), b) - busy.begin());
-      const int busy_e = static_cast<int>(std::lower_bound(busy.begin(), busy.end(), e) - busy.begin());
+      const int busy_b = static_cast<int>(std::lower_bound(busy.begin(), busy.end(), sphere_b) - busy.begin());
+      const int busy_e = static_cast<int>(std::lower_bound(busy.begin(), busy.end(), sphere_e) - busy.begin());
       const int soil = sc.uniform_sphere_material;
       rows(spheres, st.history.sphere_pairs, uniform(soil, soil), sphere_sinks, {busy.data(), busy_b, busy_e});
-      block(members.rows(), b, e);
+      int member_b, member_e;
+      block(members.rows(), member_b, member_e);
       rows(members, st.history.member_pairs, uniform(sc.uniform_member_material, soil), member_sinks,
-           {nullptr, b, e});
+           {nullptr, member_b, member_e});
       tallies[t] = std::move(local);
       if (shared) {
 #pragma omp barrier
@@ -433,11 +434,9 @@ struct Kernel {
         // rows it is the partner of (all before its own row: partners follow their row),
         // its own row, then the member rows'. A row sum no pair touched is +0, and adding
         // +0 changes no force (none is -0: every sum starts from m g or zero, and a sum
-        // that cancels rounds to +0).
-        // (this thread's block of spheres: the others have no pairs)
-        block(spheres.rows(), b, e);
+        // that cancels rounds to +0). Each thread gathers for its own spheres.
         const int* member_in = members.incoming_offsets.data();
-        for (int k = b; k < e; ++k) {
+        for (int k = sphere_b; k < sphere_e; ++k) {
           if (!work.gathered[k] && member_in[k] == member_in[k + 1]) continue;
           Vec3& f = force[k];
           Vec3& t_k = torque[k];
