@@ -17,6 +17,10 @@ namespace campaign {
 
 // How an attempt at a run ended, as far as the executor knows; the run's outcome file
 // (written by the worker) says the rest (ingest.hpp).
+// A worker (run or bed) killed from outside more often than this in one session fails;
+// up to it, the run resumes from its last checkpoint and the bed is built again.
+inline constexpr int kMaxKillsFromOutside = 3;
+
 struct AttemptEnd {
   enum class Cause {
     kExited,             // the worker ended by itself (its exit code is in `how`)

@@ -66,7 +66,7 @@ Ingested Ingestor::record(const StudyRun& r, const AttemptEnd& e) {
                               outcome->simulated_time, why);
     return got;
   }
-  if (e.cause == Cause::kKilledFromOutside && ++kills_[r.id] <= kMaxKills) {
+  if (e.cause == Cause::kKilledFromOutside && ++kills_[r.id] <= kMaxKillsFromOutside) {
     // not the run's fault: it goes back in the queue and resumes from its last checkpoint
     got = fail(RunStatus::kInterrupted, fmt::format("the worker {}", e.how));
     got.retry = true;

@@ -41,7 +41,6 @@ class Ingestor {
                                                    const AttemptEnd& e, std::string& refused);
   CampaignStore& store_;
   std::filesystem::path work_dir_;
-  static constexpr int kMaxKills = 3;  // a run killed from outside more often than this in a session fails
   std::map<std::string, int> kills_;
 };
 

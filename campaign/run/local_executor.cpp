@@ -244,6 +244,12 @@ class LocalExecutor final : public Executor {
     }
   }
 
+  // a signal that says someone stopped the worker, not that its own code crashed
+  static bool killed_from_outside(int wstatus) {
+    return WIFSIGNALED(wstatus) &&
+           (WTERMSIG(wstatus) == SIGKILL || WTERMSIG(wstatus) == SIGTERM || WTERMSIG(wstatus) == SIGINT);
+  }
+
   static std::string how(int wstatus) {
     return WIFSIGNALED(wstatus) ? fmt::format("was killed by signal {}", WTERMSIG(wstatus))
                                 : fmt::format("exited with code {}", WEXITSTATUS(wstatus));
@@ -262,6 +268,12 @@ class LocalExecutor final : public Executor {
       return;
     }
     if (stopping_) return;  // stopped on purpose: the next campaign builds it
+    if (!c.timed_out && killed_from_outside(wstatus) && ++bed_kills_[r.bed_key] <= kMaxKillsFromOutside) {
+      // not the bed's fault (kill -9, the OOM killer): its runs still wait in the queue,
+      // and the next start_jobs builds it again from the start (the cache file is atomic)
+      note(fmt::format("bed {}: the build {}; building it again", r.bed_key, how(wstatus)));
+      return;
+    }
     // every run that needs this bed fails with the reason; the others go on
     const std::string said = worker_error(c.tail);
     const std::string reason =
@@ -288,12 +300,10 @@ class LocalExecutor final : public Executor {
     e.end.log = c.log_path;
     e.end.how = how(wstatus);
     e.end.said = worker_error(c.tail);
-    const bool outside = WIFSIGNALED(wstatus) &&
-                         (WTERMSIG(wstatus) == SIGKILL || WTERMSIG(wstatus) == SIGTERM || WTERMSIG(wstatus) == SIGINT);
     if (c.timed_out) {
       e.end.cause = AttemptEnd::Cause::kTimedOut;
       e.end.how = fmt::format("timeout: stopped after {:.0f} s (--timeout {})", e.end.wall_seconds, o_.timeout);
-    } else if (outside) {
+    } else if (killed_from_outside(wstatus)) {
       e.end.cause = AttemptEnd::Cause::kKilledFromOutside;
     }
     events_.push_back(std::move(e));
@@ -308,6 +318,7 @@ class LocalExecutor final : public Executor {
   std::vector<Child> children_;
   std::set<std::string> building_;
   std::map<std::string, std::string> failed_beds_;  // bed key -> why
+  std::map<std::string, int> bed_kills_;            // bed key -> builds killed from outside
   std::vector<ExecutorEvent> events_;
 };
 

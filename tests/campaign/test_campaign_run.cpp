@@ -1,7 +1,8 @@
 // `campaign run` end to end through the real executable: a tiny three-run study on
 // two workers builds its one bed once; a campaign whose coordinator is killed with
 // SIGKILL mid-run resumes inside the interrupted runs and ends with the metrics of
-// an uninterrupted campaign, bit for bit.
+// an uninterrupted campaign, bit for bit; so does one whose run worker, or whose bed's
+// worker, is killed on its own.
 #include <signal.h>
 
 #include <catch2/catch.hpp>
@@ -37,23 +38,40 @@ matrix:
   product: {drive.slip: [0.1, 0.3, 0.5]}
 )";
 
-// The worker processes of the campaign whose work folder is `work` (from /proc) whose
-// run has written a checkpoint: killing one of them must resume it, not restart it.
-std::vector<pid_t> checkpointed_workers(const std::string& work) {
-  std::vector<pid_t> out;
+// The worker processes of kind `kind` ("run" or "bed") of the campaign whose work
+// folder is `work` (from /proc), with the folder each was told to run in (--run-dir).
+std::vector<std::pair<pid_t, std::string>> worker_processes(const std::string& work, const std::string& kind) {
+  std::vector<std::pair<pid_t, std::string>> out;
   for (const auto& e : fs::directory_iterator("/proc")) {
     const std::string name = e.path().filename();
     if (name.find_first_not_of("0123456789") != std::string::npos) continue;
     std::string cmdline = read(e.path() / "cmdline");
     for (char& ch : cmdline)
       if (ch == '\0') ch = ' ';
-    if (cmdline.find(" worker run ") == std::string::npos || cmdline.find(work) == std::string::npos) continue;
+    if (cmdline.find(" worker " + kind + " ") == std::string::npos || cmdline.find(work) == std::string::npos)
+      continue;
     const size_t at = cmdline.find(" --run-dir ");
-    if (at == std::string::npos) continue;
-    const std::string dir = cmdline.substr(at + 11, cmdline.find(' ', at + 11) - at - 11);
-    if (fs::exists(dir + "/checkpoint.h5")) out.push_back(std::stoi(name));
+    const std::string dir =
+        at == std::string::npos ? "" : cmdline.substr(at + 11, cmdline.find(' ', at + 11) - at - 11);
+    out.emplace_back(std::stoi(name), dir);
   }
   return out;
+}
+
+// The run workers whose run has written a checkpoint: killing one of them must resume
+// it, not restart it.
+std::vector<pid_t> checkpointed_workers(const std::string& work) {
+  std::vector<pid_t> out;
+  for (const auto& [pid, dir] : worker_processes(work, "run"))
+    if (fs::exists(dir + "/checkpoint.h5")) out.push_back(pid);
+  return out;
+}
+
+bool any_bed_cached(const std::string& work) {
+  if (!fs::exists(work + "/beds")) return false;
+  for (const auto& e : fs::directory_iterator(work + "/beds"))
+    if (e.path().extension() == ".h5") return true;
+  return false;
 }
 
 }  // namespace
@@ -121,6 +139,25 @@ TEST_CASE("a campaign killed with SIGKILL resumes inside its runs and matches an
   CHECK(count(db_c, "SELECT COUNT(*) FROM runs WHERE attempts = 2 AND resumed_from_step > 0") == 1);
   CHECK_THAT(read(c + "/out.txt"), Catch::Matchers::Contains("was killed by signal 9"));
   same_metrics(db_a, db_c);
+
+  // the bed's worker killed with SIGKILL while it builds: not the bed's fault, so it is
+  // built again in the same campaign, and its runs neither fail nor wait for a rerun
+  const std::string d = fresh_dir("campaign_bed_kill");
+  const pid_t coordinator_d = start(run_args(study, d), d + "/out.txt");
+  std::vector<std::pair<pid_t, std::string>> builders;
+  for (int i = 0; i < 3000 && builders.empty(); ++i) {
+    builders = worker_processes(d + "/work", "bed");
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  REQUIRE(builders.size() == 1);
+  kill(builders.front().first, SIGKILL);
+  REQUIRE_FALSE(any_bed_cached(d + "/work"));  // the kill landed inside the build
+  CHECK(wait_exit(coordinator_d) == 0);
+  const std::string db_d = d + "/campaign.db";
+  CHECK(count(db_d, "SELECT COUNT(*) FROM runs WHERE status = 'done'") == 3);
+  CHECK(count(db_d, "SELECT COUNT(*) FROM beds") == 1);
+  CHECK_THAT(read(d + "/out.txt"), Catch::Matchers::Contains("the build was killed by signal 9; building it again"));
+  same_metrics(db_a, db_d);
 }
 
 TEST_CASE("Ctrl-C stops a campaign cleanly: its runs are recorded as interrupted and resume", "[campaign][run]") {
