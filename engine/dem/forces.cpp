@@ -340,6 +340,38 @@ struct Kernel {
     }
   }
 
+  // Equal blocks of rows, unless the split of the last step fits this one.
+  static void fit_split(ForceWorkspace& work, int rows, int threads) {
+    if (static_cast<int>(work.row_split.size()) == threads + 1 && work.row_split.back() == rows) return;
+    work.row_split.resize(threads + 1);
+    for (int t = 0; t <= threads; ++t) work.row_split[t] = static_cast<int>(static_cast<std::int64_t>(rows) * t / threads);
+    work.row_seconds.assign(threads, 0.0);
+  }
+
+  // Moves the blocks a quarter of the way toward sizes in proportion to each thread's
+  // measured rows per second, so a thread on a slower core (a busy host, a hybrid CPU)
+  // gets fewer rows. Only the timing moves them; no result depends on where they lie.
+  static void rebalance(ForceWorkspace& work, int threads) {
+    std::vector<int>& split = work.row_split;
+    const int rows = split.back();
+    if (rows < 8 * threads) return;  // too few to move
+    std::vector<double> speed(threads);
+    double total = 0.0;
+    for (int t = 0; t < threads; ++t) {
+      const int n = split[t + 1] - split[t];
+      if (n <= 0 || !(work.row_seconds[t] > 0.0)) return;  // nothing measured: keep the split
+      speed[t] = n / work.row_seconds[t];
+      total += speed[t];
+    }
+    const int least = std::max(1, rows / (8 * threads));  // every thread keeps some rows
+    double wanted = 0.0;
+    for (int t = 1; t < threads; ++t) {
+      wanted += rows * speed[t - 1] / total;
+      const int moved = split[t] + static_cast<int>(std::lround(0.25 * (wanted - split[t])));
+      split[t] = std::clamp(moved, split[t - 1] + least, rows - least * (threads - t));
+    }
+  }
+
   static ContactSummary run(const Scene& sc, State& st, const NeighborSearch& nb, ForceWorkspace& work,
                             bool advance, int threads) {
     const int n = sc.sphere_count;
@@ -351,6 +383,7 @@ struct Kernel {
     // one thread adds every share where it goes; more gather some (PartnerShares)
     const bool shared = threads > 1;
     if (shared) {
+      fit_split(work, spheres.rows(), threads);
       work.sphere_shares.fit(spheres.partner.size());
       work.member_shares.fit(members.partner.size());
       work.gathered.resize(n);
@@ -381,7 +414,13 @@ struct Kernel {
       };
       // this thread's sphere rows, which are its spheres too (sphere row r is sphere r)
       int sphere_b, sphere_e;
-      block(spheres.rows(), sphere_b, sphere_e);
+      const bool timed = shared && nt == threads;  // a smaller team (OMP_DYNAMIC): equal blocks
+      if (timed) {
+        sphere_b = work.row_split[t];
+        sphere_e = work.row_split[t + 1];
+      } else {
+        block(spheres.rows(), sphere_b, sphere_e);
+      }
       if (shared) {
         // a sphere row's partners follow it, so a sphere some earlier block's row adds to
         // is the one another thread adds to
@@ -422,7 +461,9 @@ struct Kernel {
       const int busy_b = static_cast<int>(std::lower_bound(busy.begin(), busy.end(), sphere_b) - busy.begin());
       const int busy_e = static_cast<int>(std::lower_bound(busy.begin(), busy.end(), sphere_e) - busy.begin());
       const int soil = sc.uniform_sphere_material;
+      const double rows_began = omp_get_wtime();
       rows(spheres, st.history.sphere_pairs, uniform(soil, soil), sphere_sinks, {busy.data(), busy_b, busy_e});
+      if (timed) work.row_seconds[t] = omp_get_wtime() - rows_began;
       int member_b, member_e;
       block(members.rows(), member_b, member_e);
       rows(members, st.history.member_pairs, uniform(sc.uniform_member_material, soil), member_sinks,
@@ -451,6 +492,7 @@ struct Kernel {
         }
       }
     }
+    if (shared) rebalance(work, threads);
     if (!sc.walls.empty()) walls(sc, st, advance, threads, tallies, work.wall_push);
     ContactSummary summary;
     summary.body_contacts.assign(sc.bodies.size(), 0);

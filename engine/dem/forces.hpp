@@ -40,6 +40,11 @@ struct ForceWorkspace {
   std::vector<std::unique_ptr<PairChunk>> chunks;    // per thread, vectorised evaluator
   std::vector<std::vector<int>> touching;            // per thread: its touching pairs
   std::vector<std::vector<double>> wall_push;        // per thread: its spheres' push, in order
+  // More than one thread: where each thread's block of sphere rows begins ([threads + 1],
+  // the last = rows), moved each step toward equal times from each block's measured time
+  // (row_seconds). The blocks may lie anywhere: the sums do not depend on them.
+  std::vector<int> row_split;
+  std::vector<double> row_seconds;
 };
 
 // Clears forces, adds gravity, evaluates every contact. advance_history is false

@@ -2,8 +2,19 @@
 // long-run stability of a settled bed with the paper's nearly undamped material.
 #include <catch2/catch.hpp>
 
+#include <cstring>
+
+#include "dem/forces.hpp"
 #include "dem/world.hpp"
 #include "pour.hpp"
+
+namespace {
+
+bool same_bits(const std::vector<dem::Vec3>& a, const std::vector<dem::Vec3>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(dem::Vec3)) == 0;
+}
+
+}  // namespace
 
 TEST_CASE("same scene, same seed, any thread count: bit-identical state", "[engine][determinism]") {
   const dem::SceneDesc desc = fixtures::poured_block(/*seed=*/11, /*layers=*/4);
@@ -21,6 +32,40 @@ TEST_CASE("same scene, same seed, any thread count: bit-identical state", "[engi
   REQUIRE(c.run(10).ok());
   REQUIRE(d.run(10).ok());
   CHECK(c.state_hash() != d.state_hash());
+}
+
+// With more than one thread the blocks of sphere rows move each step with the threads'
+// measured times (forces.cpp, rebalance), so no test run picks them: here they are set,
+// lopsided both ways, and every force, torque and history must be the 1-thread one.
+TEST_CASE("the forces do not depend on where the threads' blocks of rows lie", "[engine][determinism]") {
+  dem::World world(fixtures::poured_block(/*seed=*/11, /*layers=*/12), 1);  // 108 spheres
+  const dem::Scene& scene = world.scene();
+  const int n = scene.sphere_count;
+  const std::vector<std::vector<int>> splits = {
+      {0, 1, n}, {0, n - 1, n}, {0, n / 7, n}, {0, 1, 2, n}, {0, n / 2, n - 2, n}, {0, 3, n / 3, n - 5, n}};
+  int compared = 0;
+  for (int snapshot = 0; snapshot < 20; ++snapshot) {
+    REQUIRE(world.run(500).ok());  // pouring, then settling: many pairs across any border
+    REQUIRE(world.neighbors().sphere_pairs.rows() == n);  // so the split set below is the one used
+    dem::State reference = world.state();
+    dem::ForceWorkspace one;
+    dem::compute_forces(scene, reference, world.neighbors(), one, true, 1);
+    for (const std::vector<int>& split : splits) {
+      const int threads = static_cast<int>(split.size()) - 1;
+      INFO("step " << (snapshot + 1) * 500 << ", " << threads << " threads, the second block from row " << split[1]
+                   << " of " << n);
+      dem::State state = world.state();
+      dem::ForceWorkspace work;
+      work.row_split = split;
+      work.row_seconds.assign(threads, 0.0);
+      dem::compute_forces(scene, state, world.neighbors(), work, true, threads);
+      CHECK(same_bits(state.force, reference.force));
+      CHECK(same_bits(state.torque, reference.torque));
+      CHECK(same_bits(state.history.sphere_pairs, reference.history.sphere_pairs));
+      ++compared;
+    }
+  }
+  CHECK(compared == 120);
 }
 
 TEST_CASE("a settled bed of the paper's nearly undamped soil stays quiet over a long run",
