@@ -13,6 +13,7 @@ add_library(dem STATIC
   dem/neighbors.cpp
   dem/bodies.cpp
   dem/forces.cpp
+  dem/candidate_filter.cpp
   dem/contact_batch.cpp
   dem/integrate.cpp
   dem/guards.cpp

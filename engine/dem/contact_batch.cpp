@@ -148,5 +148,7 @@ bool limit_simd_target(const char* best) {
   return false;
 }
 
+void allow_every_simd_target() { hwy::DisableTargets(0); }
+
 }  // namespace dem
 #endif

@@ -39,8 +39,9 @@ void evaluate_pair_chunk(unsigned effect_bits, const double* uniform, double dt,
 // The SIMD target the dispatch picks on this CPU (Highway's name, e.g. "AVX3" for AVX-512).
 const char* simd_target_name();
 
-// Benchmarks: leaves out every target better than `best` ("AVX3", "AVX2", "SSE4", "SSSE3"
+// Benchmarks and tests: leaves out every target better than `best` ("AVX3", "AVX2", "SSE4", "SSSE3"
 // or the baseline "EMU128"); false for a name it does not know.
 bool limit_simd_target(const char* best);
+void allow_every_simd_target();  // undoes limit_simd_target
 
 }  // namespace dem

@@ -40,24 +40,22 @@ void build_rows(int rows, int threads, PairList& list, Fill&& fill) {
   for (const auto& p : partners) list.partner.insert(list.partner.end(), p.begin(), p.end());
 }
 
-// Adds the pairs (held i, awake j) found by the awake spheres' searches to the rows of
-// the held ones, which were left empty; rows keep their partners ascending.
-void insert_held_rows(std::vector<std::vector<std::pair<int, int>>>& found, PairList& list) {
-  std::vector<std::pair<int, int>> held;
-  for (auto& f : found) held.insert(held.end(), f.begin(), f.end());
-  if (held.empty()) return;
-  std::sort(held.begin(), held.end());
+// Rows of ascending partners from pairs (lo << 32 | hi) found in any order: a counting
+// sort by row, then each row's few partners sorted, so the list is the same however the
+// search was split.
+template <class Found>
+void rows_from_pairs(const std::vector<Found>& found, PairList& list, int threads) {
   const int rows = list.rows();
-  std::vector<int> offsets(rows + 1, 0), partner;
-  partner.reserve(list.partner.size() + held.size());
-  size_t h = 0;
-  for (int r = 0; r < rows; ++r) {
-    partner.insert(partner.end(), list.partner.begin() + list.offsets[r], list.partner.begin() + list.offsets[r + 1]);
-    for (; h < held.size() && held[h].first == list.row_particle[r]; ++h) partner.push_back(held[h].second);
-    offsets[r + 1] = static_cast<int>(partner.size());
-  }
-  list.offsets = std::move(offsets);
-  list.partner = std::move(partner);
+  list.offsets.assign(static_cast<size_t>(rows) + 1, 0);
+  for (const Found& f : found)
+    for (size_t k = 0; k < f.count; ++k) ++list.offsets[(f.keys[k] >> 32) + 1];
+  for (int r = 0; r < rows; ++r) list.offsets[r + 1] += list.offsets[r];
+  list.partner.resize(static_cast<size_t>(list.offsets[rows]));
+  std::vector<int> next(list.offsets.begin(), list.offsets.end() - 1);
+  for (const Found& f : found)
+    for (size_t k = 0; k < f.count; ++k) list.partner[next[f.keys[k] >> 32]++] = static_cast<int>(f.keys[k] & 0xffffffffu);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (int r = 0; r < rows; ++r) std::sort(list.partner.begin() + list.offsets[r], list.partner.begin() + list.offsets[r + 1]);
 }
 
 // The histories of the fresh list's pairs: an old pair's where it is in both lists (rows
@@ -67,12 +65,16 @@ std::vector<Vec3> carry_history(const PairList& old, const std::vector<Vec3>& ol
                                 int threads) {
   std::vector<Vec3> history(fresh.partner.size(), Vec3::Zero());
   const auto old_begin = old.row_particle.begin(), old_end = old.row_particle.end();
+  const int old_rows = old.rows();
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (int rn = 0; rn < fresh.rows(); ++rn) {
     const int particle = fresh.row_particle[rn];
-    const auto found = std::lower_bound(old_begin, old_end, particle);
-    if (found == old_end || *found != particle) continue;
-    const int ro = static_cast<int>(found - old_begin);
+    int ro = rn;  // the sphere list has a row for every sphere: no search
+    if (ro >= old_rows || old.row_particle[ro] != particle) {
+      const auto found = std::lower_bound(old_begin, old_end, particle);
+      if (found == old_end || *found != particle) continue;
+      ro = static_cast<int>(found - old_begin);
+    }
     int ko = old.offsets[ro];
     const int ko_end = old.offsets[ro + 1];
     for (int kn = fresh.offsets[rn]; kn < fresh.offsets[rn + 1] && ko < ko_end; ++kn) {
@@ -241,27 +243,33 @@ void NeighborSearch::bin_spheres(const Scene& scene, const State& state) {
     cell_size_[a] = extent / dims_[a];
     inv_cell_size_[a] = 1.0 / cell_size_[a];
   }
-  // counting sort of spheres into cells
+  // counting sort of spheres into cells, each cell's held spheres first
   std::vector<int> cell_of(n);
+  std::vector<int> held_count(total, 0);
   cell_start_.assign(total + 1, 0);
   for (int i = 0; i < n; ++i) {
-    const auto c = cell_coords(state.position[i]);
-    cell_of[i] = (c[2] * dims_[1] + c[1]) * dims_[0] + c[0];
+    cell_of[i] = cell_index(cell_coords(state.position[i]));
     ++cell_start_[cell_of[i] + 1];
+    held_count[cell_of[i]] += held(state.motion[i]) ? 1 : 0;
   }
   for (std::int64_t c = 0; c < total; ++c) cell_start_[c + 1] += cell_start_[c];
-  cell_items_.resize(n);
-  std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
-  for (int i = 0; i < n; ++i) cell_items_[fill[cell_of[i]]++] = i;
-  binned_.resize(n);
-  for (int k = 0; k < n; ++k) {
-    const int i = cell_items_[k];
-    binned_[k] = {state.position[i], scene.radius[i], i, held(state.motion[i])};
+  cell_held_end_.resize(total);
+  std::vector<int> next_held(cell_start_.begin(), cell_start_.end() - 1), next_awake(total);
+  for (std::int64_t c = 0; c < total; ++c) next_awake[c] = cell_held_end_[c] = cell_start_[c] + held_count[c];
+  const size_t padded = static_cast<size_t>(n) + kCandidatePadding;
+  for (auto* column : {&binned_.x, &binned_.y, &binned_.z, &binned_.radius}) column->assign(padded, 0.0);
+  binned_.index.assign(padded, 0);
+  for (int i = 0; i < n; ++i) {
+    const int k = held(state.motion[i]) ? next_held[cell_of[i]]++ : next_awake[cell_of[i]]++;
+    binned_.x[k] = state.position[i].x();
+    binned_.y[k] = state.position[i].y();
+    binned_.z[k] = state.position[i].z();
+    binned_.radius[k] = scene.radius[i];
+    binned_.index[k] = i;
   }
 }
 
-NeighborSearch::Stencil NeighborSearch::stencil_near(const Vec3& p) const {
-  const auto c = cell_coords(p);
+NeighborSearch::CellsNear NeighborSearch::cells_near(const std::array<int, 3>& c) const {
   std::array<std::array<int, 3>, 3> axis_cells{};
   std::array<int, 3> axis_count{};
   for (int a = 0; a < 3; ++a) {
@@ -282,22 +290,29 @@ NeighborSearch::Stencil NeighborSearch::stencil_near(const Vec3& p) const {
     }
     axis_count[a] = count;
   }
-  Stencil s;
+  CellsNear near;
   for (int iz = 0; iz < axis_count[2]; ++iz)
-    for (int iy = 0; iy < axis_count[1]; ++iy) {
-      const int row = (axis_cells[2][iz] * dims_[1] + axis_cells[1][iy]) * dims_[0];
-      for (int ix = 0; ix < axis_count[0]; ++ix) {
-        const int cell = row + axis_cells[0][ix];
-        const int begin = cell_start_[cell], end = cell_start_[cell + 1];
-        // neighbours along x are neighbours in binned_: one range, one loop exit fewer
-        if (s.count > 0 && s.cells[s.count - 1][1] == begin) {
-          s.cells[s.count - 1][1] = end;
-        } else {
-          s.cells[s.count++] = {begin, end};
-        }
-        s.items += end - begin;
-      }
-    }
+    for (int iy = 0; iy < axis_count[1]; ++iy)
+      for (int ix = 0; ix < axis_count[0]; ++ix)
+        near.cell[near.count++] = cell_index({axis_cells[0][ix], axis_cells[1][iy], axis_cells[2][iz]});
+  return near;
+}
+
+// Neighbours along x are neighbours in binned_: one range, one loop exit fewer.
+void NeighborSearch::Stencil::add(int begin, int end) {
+  if (begin == end) return;
+  if (count > 0 && ranges[count - 1][1] == begin) {
+    ranges[count - 1][1] = end;
+  } else {
+    ranges[count++] = {begin, end};
+  }
+  items += end - begin;
+}
+
+NeighborSearch::Stencil NeighborSearch::stencil_near(const Vec3& p) const {
+  const CellsNear near = cells_near(cell_coords(p));
+  Stencil s;
+  for (int c = 0; c < near.count; ++c) s.add(cell_start_[near.cell[c]], cell_start_[near.cell[c] + 1]);
   return s;
 }
 
@@ -309,14 +324,74 @@ void NeighborSearch::append_near(const Vec3& p, std::vector<int>& out, Hit&& hit
   const std::size_t before = out.size();
   out.resize(before + static_cast<std::size_t>(s.items));
   int* __restrict found = out.data() + before;
-  const Binned* __restrict items = binned_.data();
+  const double *__restrict x = binned_.x.data(), *__restrict y = binned_.y.data(), *__restrict z = binned_.z.data();
+  const double* __restrict radius = binned_.radius.data();
+  const std::int64_t* __restrict index = binned_.index.data();
   int hits = 0;
   for (int c = 0; c < s.count; ++c)
-    for (int k = s.cells[c][0]; k < s.cells[c][1]; ++k) {
-      found[hits] = items[k].index;
-      hits += hit(items[k]) ? 1 : 0;
+    for (int k = s.ranges[c][0]; k < s.ranges[c][1]; ++k) {
+      found[hits] = static_cast<int>(index[k]);
+      hits += hit(Vec3(x[k], y[k], z[k]), radius[k]) ? 1 : 0;
     }
   out.resize(before + static_cast<std::size_t>(hits));
+}
+
+// The pairs of each awake sphere of one cell: with every sphere of a later cell near it,
+// the later spheres of its own cell, and the held spheres of its own and earlier cells.
+// The reach and distance are taken in the order of the pair's indices (lower first), as
+// a search from the lower row would take them, so the pairs are the same to the last bit.
+void NeighborSearch::append_pairs_of_cell(int cell, double skin, FoundPairs& out) const {
+  const int begin = cell_held_end_[cell], end = cell_start_[cell + 1];
+  if (begin == end) return;
+  const CellsNear near = cells_near({cell % dims_[0], (cell / dims_[0]) % dims_[1], cell / (dims_[0] * dims_[1])});
+  const CandidateColumns columns = binned_.columns();
+  CandidateQuery query;
+  query.skin = skin;
+  query.periodic = wrap.periodic;
+  for (int a = 0; a < 3; ++a) {
+    query.length[a] = wrap.length[a];
+    query.inv_length[a] = wrap.inv_length[a];
+  }
+  for (int k = begin; k < end; ++k) {
+    Stencil s;
+    for (int c = 0; c < near.count; ++c) {
+      const int other = near.cell[c];
+      if (other > cell) {
+        s.add(cell_start_[other], cell_start_[other + 1]);
+      } else if (other < cell) {
+        s.add(cell_start_[other], cell_held_end_[other]);
+      } else {
+        s.add(cell_start_[cell], begin);
+        s.add(k + 1, end);
+      }
+    }
+    const size_t room = out.count + static_cast<size_t>(s.items) + kCandidatePadding;
+    if (out.keys.size() < room) out.keys.resize(2 * room);
+    query.x = columns.x[k];
+    query.y = columns.y[k];
+    query.z = columns.z[k];
+    query.radius = columns.radius[k];
+    query.index = columns.index[k];
+    out.count += static_cast<size_t>(filter_candidates(columns, s.ranges.data(), s.count, query, out.keys.data() + out.count));
+  }
+}
+
+// Cells in chunks taken by whichever thread is free (a settling bed's cells differ in
+// cost by its height); the pairs are sorted into rows after, so the split does not matter.
+void NeighborSearch::find_sphere_pairs(const Scene& scene, int threads, PairList& list) {
+  constexpr int kChunkCells = 64;
+  const int cells = static_cast<int>(cell_held_end_.size());
+  const int chunks = (cells + kChunkCells - 1) / kChunkCells;
+  found_.resize(static_cast<size_t>(chunks));
+  const double skin = scene.numerics.skin;
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+  for (int chunk = 0; chunk < chunks; ++chunk) {
+    FoundPairs& out = found_[chunk];
+    out.count = 0;
+    const int end = std::min(cells, (chunk + 1) * kChunkCells);
+    for (int cell = chunk * kChunkCells; cell < end; ++cell) append_pairs_of_cell(cell, skin, out);
+  }
+  rows_from_pairs(found_, list, threads);
 }
 
 void NeighborSearch::build(const Scene& scene, State& state, int threads) {
@@ -332,33 +407,11 @@ void NeighborSearch::build(const Scene& scene, State& state, int threads) {
       }
   bin_spheres(scene, state);
 
-  // sphere-sphere pairs, j > i, never two held (frozen or asleep) spheres. Held spheres
-  // do not search: their rows are filled from the searches of their awake partners, so a
-  // bed mostly held costs what its awake part does (the reach is summed in the same order
-  // as a held row's own search would, so the pairs are the same to the last bit)
+  // sphere-sphere pairs, j > i, never two held (frozen or asleep) spheres
   PairList spheres;
   spheres.row_particle.resize(n);
   for (int i = 0; i < n; ++i) spheres.row_particle[i] = i;
-  const Vec3* __restrict pos = state.position.data();
-  const double* __restrict radius = scene.radius.data();
-  std::vector<std::vector<std::pair<int, int>>> held_rows(threads);  // (held i, awake j > i)
-  build_rows(n, threads, spheres, [&](int i, std::vector<int>& out) {
-    if (held(state.motion[i])) return;
-    const Vec3 xi = pos[i];
-    const double ri_skin = radius[i] + skin;
-    std::vector<std::pair<int, int>>& held = held_rows[omp_get_thread_num()];
-    // captures by value: loads through a captured reference could alias out's storage
-    append_near(xi, out, [=, &held, &w = wrap](const Binned& b) -> bool {
-      if (b.held && b.index < i) {  // not this row's pair (j > i), perhaps the held row's
-        const double reach = (b.radius + skin) + radius[i];
-        if (w.distance_sq(b.position, xi) < reach * reach) held.emplace_back(b.index, i);
-        return false;
-      }
-      const double reach = ri_skin + b.radius;
-      return (b.index > i) & (w.distance_sq(xi, b.position) < reach * reach);
-    });
-  });
-  insert_held_rows(held_rows, spheres);
+  find_sphere_pairs(scene, threads, spheres);
   state.history.sphere_pairs = carry_history(sphere_pairs, state.history.sphere_pairs, spheres, threads);
   assign_images(spheres, state, wrap, threads);
   spheres.index_pairs(n);
@@ -366,6 +419,8 @@ void NeighborSearch::build(const Scene& scene, State& state, int threads) {
 
   // members: move all to their body's pose, keep those with a sphere within reach
   const int first_member = n;
+  const Vec3* __restrict pos = state.position.data();
+  const double* __restrict radius = scene.radius.data();
   const int members = scene.particle_count() - n;
   for (size_t b = 0; b < scene.bodies.size(); ++b) sync_members(scene, state, static_cast<int>(b));
   PairList member_list;
@@ -379,9 +434,9 @@ void NeighborSearch::build(const Scene& scene, State& state, int threads) {
     for (int a = 0; a < 3; ++a)
       if (!wrap.periodic[a] && (xm[a] < sphere_lo_[a] - cutoff_cell_ || xm[a] > sphere_hi_[a] + cutoff_cell_)) return;
     const double rm_skin = radius[m] + skin;
-    append_near(xm, out, [=, &w = wrap](const Binned& b) {
-      const double reach = rm_skin + b.radius;
-      return w.distance_sq(xm, b.position) < reach * reach;
+    append_near(xm, out, [=, &w = wrap](const Vec3& b_position, double b_radius) {
+      const double reach = rm_skin + b_radius;
+      return w.distance_sq(xm, b_position) < reach * reach;
     });
   });
   drop_empty_rows(member_list);

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "dem/candidate_filter.hpp"
 #include "dem/checkpoint.hpp"
 #include "dem/scene.hpp"
 
@@ -123,33 +124,53 @@ class NeighborSearch {
   Vec3 cell_size_ = Vec3::Ones();
   Vec3 inv_cell_size_ = Vec3::Ones();
   std::array<int, 3> dims_{1, 1, 1};
-  std::vector<int> cell_start_, cell_items_;
-  // per cell item, in cell order: the candidate loop streams through these
-  struct Binned {
-    Vec3 position;
-    double radius;
-    int index;
-    int held;  // frozen, asleep or retired
+  // binned_[cell_start_[c], cell_start_[c + 1]) are cell c's spheres, its held ones first,
+  // up to cell_held_end_[c]
+  std::vector<int> cell_start_, cell_held_end_;
+  // the spheres in cell order, structure of arrays, each column kCandidatePadding longer
+  // (candidate_filter.hpp): the candidate loops stream through these
+  struct BinnedSpheres {
+    std::vector<double> x, y, z, radius;
+    std::vector<std::int64_t> index;
+    CandidateColumns columns() const { return {x.data(), y.data(), z.data(), radius.data(), index.data()}; }
+  } binned_;
+  // per chunk of cells: its pairs (lo << 32 | hi), the first `count` of `keys`, reused
+  struct FoundPairs {
+    std::vector<std::uint64_t> keys;
+    size_t count = 0;
   };
-  std::vector<Binned> binned_;
+  std::vector<FoundPairs> found_;
   double cutoff_cell_ = 0.0;  // at least the largest reach of any pair
   Vec3 sphere_lo_ = Vec3::Zero(), sphere_hi_ = Vec3::Zero();  // the spheres' bounds at the build
 
   void collect_active_members(const Scene& scene);  // from the member rows
   void bin_spheres(const Scene& scene, const State& state);
   std::array<int, 3> cell_coords(const Vec3& p) const;
-  // The cells of the 3 x 3 x 3 stencil around a point, as ranges of binned_ (without
-  // repeats when a periodic axis has fewer than 3 cells), and how many spheres they hold.
+  int cell_index(const std::array<int, 3>& c) const { return (c[2] * dims_[1] + c[1]) * dims_[0] + c[0]; }
+  // The distinct cells of the 3 x 3 x 3 stencil around a cell (fewer when an axis ends
+  // there, or is periodic with fewer than 3 cells), in z, y, x order.
+  struct CellsNear {
+    std::array<int, 27> cell{};
+    int count = 0;
+  };
+  CellsNear cells_near(const std::array<int, 3>& c) const;
+  // Ranges of binned_ to scan, adjacent ones merged, and how many spheres they hold.
   struct Stencil {
-    std::array<std::array<int, 2>, 27> cells{};
+    std::array<std::array<int, 2>, 28> ranges{};
     int count = 0;
     int items = 0;
+    void add(int begin, int end);
   };
-  Stencil stencil_near(const Vec3& p) const;
+  Stencil stencil_near(const Vec3& p) const;  // every sphere of the cells near p
   // Appends to `out` the index of every sphere of the stencil around p for which
-  // hit(const Binned&) is true, in cell order.
+  // hit(position, radius) is true, in cell order.
   template <class Hit>
   void append_near(const Vec3& p, std::vector<int>& out, Hit&& hit) const;
+  // Every sphere-sphere pair within reach with at least one awake sphere, found once:
+  // from the lower of the two cells, or the earlier item of one cell, by the awake one
+  // when the other is held (held spheres do not search).
+  void find_sphere_pairs(const Scene& scene, int threads, PairList& list);
+  void append_pairs_of_cell(int cell, double skin, FoundPairs& out) const;
 };
 
 }  // namespace dem
