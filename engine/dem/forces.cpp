@@ -355,7 +355,8 @@ struct Kernel {
     std::vector<int>& split = work.row_split;
     const int rows = split.back();
     if (rows < 8 * threads) return;  // too few to move
-    std::vector<double> speed(threads);
+    std::vector<double>& speed = work.row_speed;
+    speed.resize(threads);
     double total = 0.0;
     for (int t = 0; t < threads; ++t) {
       const int n = split[t + 1] - split[t];

@@ -45,6 +45,7 @@ struct ForceWorkspace {
   // (row_seconds). The blocks may lie anywhere: the sums do not depend on them.
   std::vector<int> row_split;
   std::vector<double> row_seconds;
+  std::vector<double> row_speed;  // [threads]: rows per second, rebalance's scratch
 };
 
 // Clears forces, adds gravity, evaluates every contact. advance_history is false
