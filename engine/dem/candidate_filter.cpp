@@ -16,6 +16,8 @@ using D = hn::ScalableTag<double>;
 using DI = hn::RebindToSigned<D>;
 using DU = hn::RebindToUnsigned<D>;
 using V = hn::Vec<D>;
+// a vector may load and store this many lanes past a range's end (SVE or RVV could be wider)
+static_assert(HWY_MAX_BYTES / sizeof(double) <= kCandidatePadding, "widen kCandidatePadding");
 
 // PeriodicWrap::wrap_component, lane by lane, in the same operations.
 HWY_INLINE V wrap_component(V v, double length, double inv_length) {

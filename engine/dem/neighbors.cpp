@@ -1,7 +1,5 @@
 #include "dem/neighbors.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -13,9 +11,10 @@ namespace dem {
 
 namespace {
 
-// Builds CSR rows in parallel, in chunks of rows taken by whichever thread is free (a
-// settling bed's rows differ in cost by its height) and joined in row order, so the
-// result is the same for any thread count. fill(row, out) appends partners.
+// Builds CSR rows (the member list's) in parallel, in chunks of rows taken by whichever
+// thread is free (a wheel's members differ in cost by their height over the bed) and
+// joined in row order, so the result is the same for any thread count. fill(row, out)
+// appends partners.
 template <class Fill>
 void build_rows(int rows, int threads, PairList& list, Fill&& fill) {
   constexpr int kChunkRows = 512;
@@ -40,9 +39,10 @@ void build_rows(int rows, int threads, PairList& list, Fill&& fill) {
   for (const auto& p : partners) list.partner.insert(list.partner.end(), p.begin(), p.end());
 }
 
-// Rows of ascending partners from pairs (lo << 32 | hi) found in any order: a counting
-// sort by row, then each row's few partners sorted, so the list is the same however the
-// search was split.
+// The sphere list's rows (row r is sphere r) of ascending partners from pairs
+// (lo << 32 | hi) found in any order: a counting sort by row, then each row's few
+// partners sorted, so the list is the same however the search was split. (A template
+// only because Found, NeighborSearch::FoundPairs, is private.)
 template <class Found>
 void rows_from_pairs(const std::vector<Found>& found, PairList& list, int threads) {
   const int rows = list.rows();
@@ -343,7 +343,7 @@ void NeighborSearch::append_near(const Vec3& p, std::vector<int>& out, Hit&& hit
 void NeighborSearch::append_pairs_of_cell(int cell, double skin, FoundPairs& out) const {
   const int begin = cell_held_end_[cell], end = cell_start_[cell + 1];
   if (begin == end) return;
-  const CellsNear near = cells_near({cell % dims_[0], (cell / dims_[0]) % dims_[1], cell / (dims_[0] * dims_[1])});
+  const CellsNear near = cells_near(cell_coords_of(cell));
   const CandidateColumns columns = binned_.columns();
   CandidateQuery query;
   query.skin = skin;
@@ -352,6 +352,7 @@ void NeighborSearch::append_pairs_of_cell(int cell, double skin, FoundPairs& out
     query.length[a] = wrap.length[a];
     query.inv_length[a] = wrap.inv_length[a];
   }
+  size_t count = out.count;
   for (int k = begin; k < end; ++k) {
     Stencil s;
     for (int c = 0; c < near.count; ++c) {
@@ -365,25 +366,25 @@ void NeighborSearch::append_pairs_of_cell(int cell, double skin, FoundPairs& out
         s.add(k + 1, end);
       }
     }
-    const size_t room = out.count + static_cast<size_t>(s.items) + kCandidatePadding;
+    const size_t room = count + static_cast<size_t>(s.items) + kCandidatePadding;
     if (out.keys.size() < room) out.keys.resize(2 * room);
     query.x = columns.x[k];
     query.y = columns.y[k];
     query.z = columns.z[k];
     query.radius = columns.radius[k];
     query.index = columns.index[k];
-    out.count += static_cast<size_t>(filter_candidates(columns, s.ranges.data(), s.count, query, out.keys.data() + out.count));
+    count += static_cast<size_t>(filter_candidates(columns, s.ranges.data(), s.count, query, out.keys.data() + count));
   }
+  out.count = count;  // once: neighbouring chunks' counts share a cache line
 }
 
 // Cells in chunks taken by whichever thread is free (a settling bed's cells differ in
 // cost by its height); the pairs are sorted into rows after, so the split does not matter.
-void NeighborSearch::find_sphere_pairs(const Scene& scene, int threads, PairList& list) {
+void NeighborSearch::find_sphere_pairs(double skin, int threads, PairList& list) {
   constexpr int kChunkCells = 64;
   const int cells = static_cast<int>(cell_held_end_.size());
   const int chunks = (cells + kChunkCells - 1) / kChunkCells;
   found_.resize(static_cast<size_t>(chunks));
-  const double skin = scene.numerics.skin;
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
   for (int chunk = 0; chunk < chunks; ++chunk) {
     FoundPairs& out = found_[chunk];
@@ -411,7 +412,7 @@ void NeighborSearch::build(const Scene& scene, State& state, int threads) {
   PairList spheres;
   spheres.row_particle.resize(n);
   for (int i = 0; i < n; ++i) spheres.row_particle[i] = i;
-  find_sphere_pairs(scene, threads, spheres);
+  find_sphere_pairs(skin, threads, spheres);
   state.history.sphere_pairs = carry_history(sphere_pairs, state.history.sphere_pairs, spheres, threads);
   assign_images(spheres, state, wrap, threads);
   spheres.index_pairs(n);

@@ -147,6 +147,9 @@ class NeighborSearch {
   void bin_spheres(const Scene& scene, const State& state);
   std::array<int, 3> cell_coords(const Vec3& p) const;
   int cell_index(const std::array<int, 3>& c) const { return (c[2] * dims_[1] + c[1]) * dims_[0] + c[0]; }
+  std::array<int, 3> cell_coords_of(int cell) const {
+    return {cell % dims_[0], (cell / dims_[0]) % dims_[1], cell / (dims_[0] * dims_[1])};
+  }
   // The distinct cells of the 3 x 3 x 3 stencil around a cell (fewer when an axis ends
   // there, or is periodic with fewer than 3 cells), in z, y, x order.
   struct CellsNear {
@@ -169,7 +172,7 @@ class NeighborSearch {
   // Every sphere-sphere pair within reach with at least one awake sphere, found once:
   // from the lower of the two cells, or the earlier item of one cell, by the awake one
   // when the other is held (held spheres do not search).
-  void find_sphere_pairs(const Scene& scene, int threads, PairList& list);
+  void find_sphere_pairs(double skin, int threads, PairList& list);
   void append_pairs_of_cell(int cell, double skin, FoundPairs& out) const;
 };
 

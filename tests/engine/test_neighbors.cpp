@@ -123,23 +123,27 @@ TEST_CASE("the sphere list holds every pair within reach once, and none of two h
           "[engine][neighbors]") {
   // held spheres (frozen here, asleep alike) do not search: their pairs come from their
   // awake partners' searches, and must be exactly what a search of their own would give.
-  // A periodic box 1 or 2 cells wide has cells that neighbour each other both ways; and
-  // every SIMD target's candidate filter must find the same pairs as a search of all.
-  const double width = GENERATE(0.03, 0.0075, 0.004);
+  // A periodic box 1 or 2 cells wide (of ~3 mm) has cells that neighbour each other both
+  // ways, 3 wide wraps both neighbours; and every SIMD target's candidate filter must
+  // find the same pairs as a search of all.
+  const double width = GENERATE(0.03, 0.0095, 0.0075, 0.004);
   const char* target = GENERATE("AVX3", "AVX2", "SSE4", "EMU128");
-  INFO("box " << width << " m wide in x, candidate filter on at best " << target);
-  REQUIRE(dem::limit_simd_target(target));
+  struct TargetLimit {  // undone however the test ends
+    explicit TargetLimit(const char* best) { REQUIRE(dem::limit_simd_target(best)); }
+    ~TargetLimit() { dem::allow_every_simd_target(); }
+  } limit(target);
+  INFO("box " << width << " m wide in x, periodic in x and y, candidate filter on " << dem::simd_target_name()
+              << " (at best " << target << ")");
   dem::SceneDesc d = fixtures::soil_scene(fixtures::elastic_law(), 1e-6);
   d.domain = {Vec3(0, 0, 0), Vec3(width, 0.03, 0.03)};
-  d.periodic = {true, false, false};
+  d.periodic = {true, true, false};
   std::mt19937 rng(7);
-  std::uniform_real_distribution<double> along(0.0, width), at(0.002, 0.028), size(0.6e-3, 1.2e-3);
+  std::uniform_real_distribution<double> along(0.0, width), across(0.0, 0.03), at(0.002, 0.028), size(0.6e-3, 1.2e-3);
   std::bernoulli_distribution held(0.4);
   const int count = static_cast<int>(900 * width / 0.03) + 100;
   for (int k = 0; k < count; ++k)
-    d.spheres.push_back({Vec3(along(rng), at(rng), at(rng)), Vec3::Zero(), Vec3::Zero(), size(rng), 0, held(rng)});
+    d.spheres.push_back({Vec3(along(rng), across(rng), at(rng)), Vec3::Zero(), Vec3::Zero(), size(rng), 0, held(rng)});
   const dem::World world(d, 2);
-  dem::allow_every_simd_target();
   const dem::Scene& sc = world.scene();
   const dem::NeighborSearch& nb = world.neighbors();
   const dem::State& st = world.state();
